@@ -1,6 +1,6 @@
-// MotionVolumes against brute force: the frames at which a moving object's box overlaps a
+// MotionVolumes against brute force: the frames at which a moving object's box may enter a
 // shaft, over any range of frames, and the motion group that is left out.
-#include "solver/scene/motion_volumes.h"
+#include "solver/accel/motion_volumes.h"
 
 #include <catch2/catch.hpp>
 #include <random>
@@ -30,7 +30,7 @@ Scene slidingCubes() {
 
 // The frames of [begin, end) at which an object outside `group` overlaps the shaft, one frame
 // and one face at a time.
-std::vector<int> bruteForce(const Placement& placement, const BoundingBox& shaft, uint32_t group,
+std::vector<int> bruteForce(const Placement& placement, const Shaft& shaft, uint32_t group,
                             int begin, int end) {
   std::vector<int> frames;
   const Scene& scene = placement.scene();
@@ -42,7 +42,7 @@ std::vector<int> bruteForce(const Placement& placement, const BoundingBox& shaft
       for (uint32_t f = scene.objects[o].firstFace;
            f < scene.objects[o].firstFace + scene.objects[o].faceCount; ++f)
         box.extend(placement.facePolygon(f, k));
-      crossed = crossed || box.overlaps(shaft);
+      crossed = crossed || !shaft.excludes(box);
     }
     if (crossed) frames.push_back(k);
   }
@@ -69,7 +69,10 @@ TEST_CASE("motion volumes: the frames a mover crosses a shaft, as brute force fi
   std::vector<int> frames;
   for (int trial = 0; trial < 500; ++trial) {
     const Vec3 lo(where(rng), where(rng) * 0.6 + 2, where(rng));
-    const BoundingBox shaft = boxOf(lo, lo + Vec3(size(rng), size(rng), size(rng)));
+    // A shaft between two boxes: their union cut by the planes joining them.
+    const Vec3 hi = lo + Vec3(size(rng), size(rng), size(rng));
+    const Vec3 far(where(rng), where(rng) * 0.6 + 2, where(rng));
+    const Shaft shaft(boxOf(lo, hi), boxOf(far, far + Vec3(0.3)));
     int begin = frame(rng), end = frame(rng) + 1;
     if (begin >= end) std::swap(begin, end);
     if (begin == end) ++end;
@@ -86,7 +89,8 @@ TEST_CASE("motion volumes: a shaft on a mover's path, and the mover's own group 
   const MotionVolumes volumes(placement);
   // A thin shaft across x = 0 at the x-cube's height, below the z-cube's path: the x-cube
   // (centre x = -4 + 0.4 k, half width at most 0.25 sqrt 2) meets it at frame 10 only.
-  const BoundingBox shaft = boxOf({-0.01, 0.9, -0.1}, {0.01, 1.1, 0.1});
+  const BoundingBox thin = boxOf({-0.01, 0.9, -0.1}, {0.01, 1.1, 0.1});
+  const Shaft shaft(thin, thin);
   std::vector<int> frames;
   volumes.framesCrossing(shaft, 0, 0, 20, frames);
   CHECK(frames == std::vector<int>{10});

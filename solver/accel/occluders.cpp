@@ -17,20 +17,13 @@ BoundingBox boxOf(const Polygon& p) {
 
 }  // namespace
 
-Occluders::Occluders(const Placement& placement) : placement_(&placement) {
+Occluders::Occluders(const Placement& placement) : placement_(&placement), volumes_(placement) {
   const Scene& scene = placement.scene();
   for (uint32_t o = 0; o < scene.objects.size(); ++o) {
+    if (placement.objectMoves(o)) continue;
     const Object& object = scene.objects[o];
-    if (!placement.objectMoves(o)) {
-      for (uint32_t f = object.firstFace; f < object.firstFace + object.faceCount; ++f)
-        faces_.push_back(f);
-      continue;
-    }
-    Mover mover{object.firstFace, object.faceCount, std::vector<BoundingBox>(placement.frames())};
-    for (int k = 0; k < placement.frames(); ++k)
-      for (uint32_t f = object.firstFace; f < object.firstFace + object.faceCount; ++f)
-        mover.boxes[size_t(k)].extend(placement.facePolygon(f, k));
-    movers_.push_back(std::move(mover));
+    for (uint32_t f = object.firstFace; f < object.firstFace + object.faceCount; ++f)
+      faces_.push_back(f);
   }
   if (!faces_.empty()) build(0, uint32_t(faces_.size()));
   for (uint32_t f : faces_) boxes_.push_back(boxOf(placement.facePolygon(f, 0)));
@@ -62,34 +55,48 @@ uint32_t Occluders::build(uint32_t first, uint32_t count) {
   return index;
 }
 
-bool Occluders::faceMayBlock(uint32_t face, const BoundingBox& box, const Shaft& shaft,
-                             uint32_t faceA, uint32_t faceB) const {
-  return face != faceA && face != faceB && !shaft.excludes(box);
+bool Occluders::staticFaceMayBlock(const Shaft& shaft, uint32_t faceA, uint32_t faceB) const {
+  if (nodes_.empty()) return false;
+  uint32_t stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const uint32_t index = stack[--top];
+    const Node& node = nodes_[index];
+    if (shaft.outsideBox(node.box)) continue;
+    if (node.count == 0) {
+      stack[top++] = node.right;
+      stack[top++] = index + 1;
+      continue;
+    }
+    for (uint32_t i = node.first; i < node.first + node.count; ++i)
+      if (faces_[i] != faceA && faces_[i] != faceB && !shaft.excludes(boxes_[i])) return true;
+  }
+  return false;
 }
 
 bool Occluders::mayBlock(const Shaft& shaft, int frame, uint32_t faceA, uint32_t faceB) const {
-  if (!nodes_.empty()) {
-    uint32_t stack[64];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& node = nodes_[stack[--top]];
-      if (shaft.outsideBox(node.box)) continue;
-      if (node.count > 0) {
-        for (uint32_t i = node.first; i < node.first + node.count; ++i)
-          if (faceMayBlock(faces_[i], boxes_[i], shaft, faceA, faceB)) return true;
-        continue;
-      }
-      const uint32_t self = uint32_t(&node - nodes_.data());
-      stack[top++] = node.right;
-      stack[top++] = self + 1;
-    }
-  }
-  for (const Mover& mover : movers_) {
-    if (shaft.excludes(mover.boxes[size_t(frame)])) continue;
+  if (staticFaceMayBlock(shaft, faceA, faceB)) return true;
+  for (size_t m = 0; m < volumes_.movers().size(); ++m) {
+    const MotionVolumes::Mover& mover = volumes_.movers()[m];
+    if (shaft.excludes(volumes_.swept(m, frame, frame + 1))) continue;
     for (uint32_t f = mover.firstFace; f < mover.firstFace + mover.faceCount; ++f)
-      if (faceMayBlock(f, boxOf(placement_->facePolygon(f, frame)), shaft, faceA, faceB))
+      if (f != faceA && f != faceB && !shaft.excludes(boxOf(placement_->facePolygon(f, frame))))
         return true;
+  }
+  return false;
+}
+
+bool Occluders::mayBlockDuring(const Shaft& shaft, int begin, int end, uint32_t faceA,
+                               uint32_t faceB) const {
+  if (staticFaceMayBlock(shaft, faceA, faceB)) return true;
+  for (size_t m = 0; m < volumes_.movers().size(); ++m) {
+    const MotionVolumes::Mover& mover = volumes_.movers()[m];
+    // A mover that is one of the link's own faces blocks with its other faces.
+    const bool own = (faceA >= mover.firstFace && faceA < mover.firstFace + mover.faceCount) ||
+                     (faceB >= mover.firstFace && faceB < mover.firstFace + mover.faceCount);
+    if (own && mover.faceCount == 1) continue;
+    if (!shaft.excludes(volumes_.swept(m, begin, end))) return true;
   }
   return false;
 }

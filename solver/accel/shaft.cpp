@@ -11,10 +11,7 @@ constexpr double kOnBoundary = 1e-9;
 
 }  // namespace
 
-Shaft::Shaft(const Polygon& a, const Polygon& b) {
-  BoundingBox boxA, boxB;
-  boxA.extend(a);
-  boxB.extend(b);
+Shaft::Shaft(const BoundingBox& boxA, const BoundingBox& boxB) {
   box_ = boxA;
   box_.extend(boxB);
   const Vec3 extent = box_.hi - box_.lo;

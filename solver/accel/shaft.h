@@ -14,7 +14,10 @@ namespace strad {
 
 class Shaft {
  public:
-  Shaft(const Polygon& a, const Polygon& b);
+  Shaft(const Polygon& a, const Polygon& b) : Shaft(boxOf(a), boxOf(b)) {}
+  // Between two boxes (those the elements of a link sweep over frames, say): it holds every
+  // segment from a point of one to a point of the other.
+  Shaft(const BoundingBox& a, const BoundingBox& b);
 
   const BoundingBox& box() const { return box_; }
   // True when the box lies outside the shaft (touching counts as outside): nothing inside it
@@ -30,6 +33,11 @@ class Shaft {
 
  private:
   // dot(normal, x) <= offset inside; the normal lies in the plane of two axes.
+  static BoundingBox boxOf(const Polygon& p) {
+    BoundingBox b;
+    b.extend(p);
+    return b;
+  }
   struct Plane {
     Vec3 normal;
     double offset;  // less the tolerance: a box touching the plane counts as outside

@@ -55,19 +55,13 @@ struct BfOracle::Pair {
   }
 };
 
-BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings,
-                   TimeSampling sampling)
+BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings, BfOptions options)
     : visibility_(&visibility),
       occluders_(visibility.placement()),
-      volumes_(visibility.placement()),
-      sampling_(sampling),
+      options_(std::move(options)),
       rays_(std::clamp(settings.raysPerLink, 1, kSobolPoints)),
       quadratureOrder_(settings.quadratureOrder),
       timeSamples_(std::max(2, settings.timeSamples)) {}
-
-std::string BfOracle::name() const {
-  return sampling_ == TimeSampling::MotionVolumes ? "bf" : "bf-uniform";
-}
 
 double BfOracle::visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                                  int frame, OracleWork& work) const {
@@ -129,7 +123,7 @@ BfOracle::FrameEstimate BfOracle::estimateAtFrame(const Pair& pair, const Polygo
   const double v = visibleFraction(pair, receiver, sender, frame, work);
   // A partly visible link may hide a shadow boundary: its uncertainty is greatest at v = 1/2.
   const double visibilityError = unoccluded * 2.0 * std::sqrt(v * (1.0 - v));
-  return {unoccluded * v, spread * v + visibilityError};
+  return {unoccluded * v, spread * v + visibilityError, unoccluded};
 }
 
 // The middles of `count` equal strata of [0, n), each standing for n / count indices (the
@@ -147,20 +141,18 @@ template <typename Visit>
 void BfOracle::forEachTimeSample(const Pair& pair, int begin, int end, Visit&& visit) const {
   const int all = end - begin;
   // Elements moving together have a constant kernel; when both are static, a shaft that no
-  // motion volume crosses means a constant visibility too, and one frame stands for all. (A
+  // motion volume enters means a constant visibility too, and one frame stands for all. (A
   // pair moving together through static geometry is sampled: its shaft moves.)
   if (pair.bothStatic) {
-    BoundingBox shaft;
-    shaft.extend(pair.receiverAt(begin));
-    shaft.extend(pair.senderAt(begin));
     thread_local std::vector<int> crossing;
-    volumes_.framesCrossing(shaft, 0, begin, end, crossing);
+    occluders_.volumes().framesCrossing(Shaft(pair.receiverAt(begin), pair.senderAt(begin)), 0,
+                                        begin, end, crossing);
     const int crossed = int(crossing.size());
     if (crossed == 0) {
       visit(begin, all);
       return;
     }
-    if (sampling_ == TimeSampling::MotionVolumes) {
+    if (options_.sampling == TimeSampling::MotionVolumes) {
       const int taken = std::min(crossed, timeSamples_);
       evenlySpaced(crossed, timeSamples_,
                    [&](int i) { visit(crossing[i], double(crossed) / taken); });
@@ -183,6 +175,36 @@ void BfOracle::forEachTimeSample(const Pair& pair, int begin, int end, Visit&& v
   evenlySpaced(all, count, [&](int i) { visit(begin + i, double(all) / taken); });
 }
 
+bool BfOracle::visibilityMayChange(const Pair& pair, int begin, int end) const {
+  if (pair.bothStatic) {
+    thread_local std::vector<int> crossing;
+    occluders_.volumes().framesCrossing(Shaft(pair.receiverAt(begin), pair.senderAt(begin)), 0,
+                                        begin, end, crossing);
+    return !crossing.empty();
+  }
+  // The boxes the two elements sweep over the range, and the shaft between them.
+  BoundingBox receiverBox, senderBox;
+  for (int k = begin; k < end; ++k) {
+    receiverBox.extend(pair.receiverAt(k));
+    senderBox.extend(pair.senderAt(k));
+  }
+  return occluders_.mayBlockDuring(Shaft(receiverBox, senderBox), begin, end,
+                                   pair.receiver.key.face, pair.sender.key.face);
+}
+
+template <typename Visit>
+void BfOracle::forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const {
+  thread_local std::vector<int> facing;
+  facing.clear();
+  for (int k = begin; k < end; ++k)
+    if (faceEachOther(pair.receiverAt(k), pair.senderAt(k))) facing.push_back(k);
+  const int n = int(facing.size());
+  if (n == 0) return;
+  const int count = std::max(timeSamples_, n / kMovingFramesPerSample);
+  const int taken = std::min(n, count);
+  evenlySpaced(n, count, [&](int i) { visit(facing[i], double(n) / taken); });
+}
+
 LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                                 OracleWork& work) const {
   const Element& r = hierarchy[receiver];
@@ -190,32 +212,50 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   const Pair pair(hierarchy, receiver, sender);
   const int begin = std::max(r.frameBegin, s.frameBegin), end = std::min(r.frameEnd, s.frameEnd);
   LinkEstimate total;
-  double lo = 1, hi = 0, sum = 0;
+  double lo = 1, hi = 0, sum = 0, unoccluded = 0;
   int samples = 0;
   // Static polygons are placed once, whatever the frames sampled.
   Polygon receiverPolygon, senderPolygon;
-  if (pair.bothStatic)
-    receiverPolygon = pair.receiverAt(begin), senderPolygon = pair.senderAt(begin);
+  if (pair.bothStatic) {
+    receiverPolygon = pair.receiverAt(begin);
+    senderPolygon = pair.senderAt(begin);
+  }
   const auto sample = [&](int k, double weight) {
-    if (!pair.bothStatic) receiverPolygon = pair.receiverAt(k), senderPolygon = pair.senderAt(k);
+    if (!pair.bothStatic) {
+      receiverPolygon = pair.receiverAt(k);
+      senderPolygon = pair.senderAt(k);
+    }
     const FrameEstimate e = estimateAtFrame(pair, receiverPolygon, senderPolygon, k, work);
     sum += weight * e.formFactor;
     total.spaceError = std::max(total.spaceError, e.spaceError);
     lo = std::min(lo, e.formFactor);
     hi = std::max(hi, e.formFactor);
+    unoccluded = std::max(unoccluded, e.unoccluded);
     ++samples;
   };
+  const int overlap = end - begin;
   // One shared frame (the frame-by-frame baseline's every link) needs no sampling in time.
-  if (end - begin == 1)
+  if (overlap == 1) {
     sample(begin, 1.0);
-  else
+  } else {
     forEachTimeSample(pair, begin, end, sample);
+    // A moving pair's samples may all fall where it faces away while it faces itself at other
+    // frames: then its light is there, and the samples go where the pair faces.
+    if (!pair.bothStatic && hi <= 0 && samples < overlap) {
+      lo = 1, hi = 0, sum = 0, samples = 0;
+      forEachFacingFrame(pair, begin, end, sample);
+      if (samples > 0 && samples < overlap) lo = 0;  // the pair faces away at some frame
+    }
+  }
   // F_rs = (1 / n_r) sum over the frames both cover; a one-frame receiver divides by one.
   total.formFactor = sum / r.frameCount();
   total.timeError = samples > 1 ? hi - lo : 0.0;
+  // Bounded by motion volumes: where one may enter the link's shaft, a blocker could take all
+  // of the unoccluded form factor at frames no sample saw.
+  if (options_.boundVisibility && overlap > 1 && visibilityMayChange(pair, begin, end))
+    total.timeError = std::max(total.timeError, unoccluded);
   // A receiver that outlives the sender spreads what it gathers over frames the sender does
   // not exist in: that share of the light is misplaced in time.
-  const int overlap = end - begin;
   if (overlap < r.frameCount())
     total.timeError =
         std::max(total.timeError, sum / overlap * (1.0 - double(overlap) / r.frameCount()));

@@ -10,29 +10,38 @@
 
 #include "solver/accel/occluders.h"
 #include "solver/hr/oracle.h"
-#include "solver/scene/motion_volumes.h"
 
 namespace strad {
 
 // Where the frames of a link whose shaft moving objects cross are sampled.
 enum class TimeSampling {
-  // Only among the frames at which a motion volume overlaps the shaft, plus one frame
+  // Only among the frames at which a motion volume may enter the shaft, plus one frame
   // standing for all the others ("bf").
   MotionVolumes,
   // Evenly over the frames both elements cover, as the paper did ("bf-uniform").
   Uniform,
 };
 
+struct BfOptions {
+  std::string name = "bf";
+  TimeSampling sampling = TimeSampling::MotionVolumes;
+  // Bound the change of visibility over a link's life by motion volumes ("volumes"): where a
+  // mover may enter the link's shaft at some frame, the temporal error is at least the whole
+  // unoccluded form factor, so a shadow no sample saw is not missed.
+  bool boundVisibility = false;
+};
+
 class BfOracle : public Oracle {
  public:
-  BfOracle(const Visibility& visibility, const SolverSettings& settings, TimeSampling sampling);
-  std::string name() const override;
+  BfOracle(const Visibility& visibility, const SolverSettings& settings, BfOptions options = {});
+  std::string name() const override { return options_.name; }
   LinkEstimate estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                         OracleWork& work) const override;
 
  private:
   struct FrameEstimate {
     double formFactor = 0, spaceError = 0;
+    double unoccluded = 0;  // the form factor without visibility
   };
   struct Pair;  // the two elements of a link, placed on demand
   FrameEstimate estimateAtFrame(const Pair& pair, const Polygon& receiver, const Polygon& sender,
@@ -43,11 +52,18 @@ class BfOracle : public Oracle {
   // the weight being the number of frames it stands for.
   template <typename Visit>
   void forEachTimeSample(const Pair& pair, int begin, int end, Visit&& visit) const;
+  // The same among the frames at which the pair's elements face each other (elsewhere their
+  // form factor is 0).
+  template <typename Visit>
+  void forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const;
+  // Whether a face may block the link at one frame of [begin, end) and not at another: a
+  // motion volume enters the shaft of a static pair, or any face the shaft between the boxes
+  // a moving pair sweeps.
+  bool visibilityMayChange(const Pair& pair, int begin, int end) const;
 
   const Visibility* visibility_;
   Occluders occluders_;
-  MotionVolumes volumes_;
-  TimeSampling sampling_;
+  BfOptions options_;
   int rays_;  // shadow rays per link
   int quadratureOrder_;
   int timeSamples_;

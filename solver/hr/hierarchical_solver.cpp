@@ -16,15 +16,6 @@ namespace {
 // GMRES's Krylov basis size: its vectors hold every leaf's radiosity.
 constexpr int kGmresRestart = 8;
 
-// True when part of `b` lies strictly in front of `a`'s plane.
-bool partlyInFront(const Polygon& a, const Polygon& b) {
-  const Vec3 n = a.normal(), c = a.centroid();
-  const double scale = 1e-9 * std::sqrt(a.area() + b.area());
-  for (int i = 0; i < b.count; ++i)
-    if (glm::dot(b.vertices[i] - c, n) > scale) return true;
-  return false;
-}
-
 // Oracle work accumulated per worker thread, summed when the loop is done.
 class WorkPerThread {
  public:
@@ -55,6 +46,7 @@ HierarchicalSolver::HierarchicalSolver(const Placement& placement, const Oracle&
     maxEmission = std::max(maxEmission, maxComponent(m.emission));
     maxReflectance_ = std::max(maxReflectance_, maxComponent(m.reflectance));
   }
+  brightest_ = maxEmission;
   threshold_ = thresholdFor(maxEmission);
 }
 
@@ -116,7 +108,7 @@ void HierarchicalSolver::linkFaces() {
         continue;
       for (uint32_t er : tops[r])
         for (uint32_t es : tops[s])
-          if (faceEachOther(r, s, hierarchy_[er], hierarchy_[es])) pairs.emplace_back(er, es);
+          if (mayExchangeLight(r, s, hierarchy_[er], hierarchy_[es])) pairs.emplace_back(er, es);
     }
   }
   std::vector<Link> candidates(pairs.size());
@@ -129,20 +121,63 @@ void HierarchicalSolver::linkFaces() {
     if (l.carriesAnything()) links_.push_back(l);
 }
 
-bool HierarchicalSolver::faceEachOther(uint32_t r, uint32_t s, const Element& er,
-                                       const Element& es) const {
+bool HierarchicalSolver::mayExchangeLight(uint32_t r, uint32_t s, const Element& er,
+                                          const Element& es) const {
   const int begin = std::max(er.frameBegin, es.frameBegin),
             end = std::min(er.frameEnd, es.frameEnd);
   for (int k = begin; k < end; ++k) {
     const Polygon pr = placement_->facePolygon(r, k), ps = placement_->facePolygon(s, k);
-    if (partlyInFront(pr, ps) && partlyInFront(ps, pr)) return true;
+    if (faceEachOther(pr, ps)) return true;
     if (placement_->moveTogether(r, s)) break;  // the same at every frame
   }
   return false;
 }
 
+double HierarchicalSolver::errorInReceiver(const Link& link) const {
+  return double(maxAbs(hierarchy_[link.sender].radiosity)) * link.errorMagnitude();
+}
+
 bool HierarchicalSolver::wantsRefinement(const Link& link) const {
-  return double(maxAbs(hierarchy_[link.sender].radiosity)) * link.errorMagnitude() > threshold_;
+  return oracle_->mustRefine(errorInReceiver(link), threshold_, brightest_,
+                             receiverBudget(link.receiver));
+}
+
+ReceiverBudget HierarchicalSolver::receiverBudget(uint32_t e) const {
+  if (budgets_.empty()) return {};
+  // Elements made in this pass take their nearest ancestor's budget.
+  while (e >= budgets_.size()) e = hierarchy_[e].parent;
+  ReceiverBudget budget = budgets_[e];
+  budget.radiosity = maxAbs(hierarchy_[e].radiosity);
+  return budget;
+}
+
+void HierarchicalSolver::collectBudgets() {
+  // Per element the errors and count of the links it receives; then down each face's tree the
+  // sums along the path from the root (what reaches a leaf); then up again the largest of its
+  // leaves' (the most crowded leaf an element's links reach).
+  budgets_.assign(hierarchy_.size(), ReceiverBudget{});
+  for (const Link& link : links_) {
+    if (link.errorMagnitude() == 0) continue;
+    budgets_[link.receiver].totalError += errorInReceiver(link);
+    budgets_[link.receiver].links += 1;
+  }
+  const auto down = [&](auto&& self, uint32_t e, double error, uint32_t links) -> void {
+    ReceiverBudget& b = budgets_[e];
+    b.totalError += error;
+    b.links += links;
+    const Element& el = hierarchy_[e];
+    if (el.isLeaf()) return;
+    double worst = 0;
+    uint32_t most = 0;
+    for (int c = 0; c < childCount(el.split); ++c) {
+      self(self, el.firstChild + c, b.totalError, b.links);
+      worst = std::max(worst, budgets_[el.firstChild + c].totalError);
+      most = std::max(most, budgets_[el.firstChild + c].links);
+    }
+    b.totalError = worst;
+    b.links = most;
+  };
+  for (uint32_t f = 0; f < hierarchy_.rootCount(); ++f) down(down, f, 0.0, 0);
 }
 
 bool HierarchicalSolver::senderTooCoarse(const Link& link) const {
@@ -513,7 +548,8 @@ void HierarchicalSolver::noteBytes(uint64_t scratch) {
 
 uint64_t HierarchicalSolver::bytes() const {
   return hierarchy_.bytes() + links_.size() * sizeof(Link) +
-         radiositySpread_.size() * sizeof(float) + gatherSums_.size() * sizeof(glm::dvec3);
+         radiositySpread_.size() * sizeof(float) + gatherSums_.size() * sizeof(glm::dvec3) +
+         budgets_.size() * sizeof(ReceiverBudget);
 }
 
 void HierarchicalSolver::noteChange(double change) {
@@ -546,7 +582,9 @@ void HierarchicalSolver::solve(const Progress& progress) {
   // refines nothing at a converged solution ends the solve.
   bool solved = false;
   while (iterations_ < uint64_t(settings_.maxIterations)) {
-    threshold_ = thresholdFor(largestRadiosity());
+    brightest_ = largestRadiosity();
+    threshold_ = thresholdFor(brightest_);
+    if (oracle_->needsReceiverBudget()) collectBudgets();
     phase = Clock::now();
     ++passes_;
     const uint64_t refined = refine();

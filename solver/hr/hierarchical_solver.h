@@ -52,7 +52,7 @@ class HierarchicalSolver {
  private:
   void linkFaces();
   std::vector<uint32_t> leavesOf(uint32_t face) const;
-  bool faceEachOther(uint32_t r, uint32_t s, const Element& er, const Element& es) const;
+  bool mayExchangeLight(uint32_t r, uint32_t s, const Element& er, const Element& es) const;
 
   // Refinement: one pass over the links that ask for it,
   // breadth first in rounds; returns the number of links refined.
@@ -67,6 +67,11 @@ class HierarchicalSolver {
   };
   Refinement refinementOf(const Link& link) const;
   bool wantsRefinement(const Link& link) const;
+  // |error| times the sender's radiosity: the error the link makes in its receiver.
+  double errorInReceiver(const Link& link) const;
+  ReceiverBudget receiverBudget(uint32_t e) const;
+  // For oracles that ask: every element's ReceiverBudget at the current radiosities.
+  void collectBudgets();
   bool senderTooCoarse(const Link& link) const;
   bool splittableInSpace(uint32_t e) const;
   Link makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const;
@@ -112,9 +117,11 @@ class HierarchicalSolver {
   // Per element, a bound on how far its descendants' radiosities stray from its own
   // (push-pull's by-product).
   std::vector<float> radiositySpread_;
-  std::vector<glm::dvec3> gatherSums_;  // per element, gather's sums in double
-  double maxReflectance_ = 0;           // largest reflectance component of any face
-  double threshold_ = 0;                // see solve()
+  std::vector<glm::dvec3> gatherSums_;   // per element, gather's sums in double
+  double maxReflectance_ = 0;            // largest reflectance component of any face
+  double threshold_ = 0;                 // see solve()
+  double brightest_ = 0;                 // the largest radiosity threshold_ follows
+  std::vector<ReceiverBudget> budgets_;  // per element, when the oracle asks
   // Refinement's working arrays, kept from pass to pass: whether each link asks, the links of
   // a round, their plans, and the child links they make.
   std::vector<uint8_t> asks_;

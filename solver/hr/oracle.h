@@ -1,8 +1,10 @@
-// Refinement oracles: they estimate a link's form factor and its error. The solver refines a
-// link when the error, weighted by the receiver's reflectance and the sender's radiosity,
-// exceeds the threshold. Behind this interface so oracles can be compared (--oracle NAME).
+// Refinement oracles, the extension point where refinement strategies are compared
+// (docs/oracles.md, --oracle NAME). An oracle estimates a link's form factor with its errors
+// over space and over time, and decides from the error a link makes in its receiver whether
+// the link must be refined; the solver then splits the end the error points to.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +32,16 @@ struct OracleWork {
   OracleWork& operator+=(const OracleWork& o);
 };
 
+// What a refinement decision may know of a link beyond its own error: the error every link
+// reaching its receiver (or the receiver's ancestors) makes at the most crowded of the
+// receiver's leaves, and how many links that is. Filled only for oracles that ask
+// (Oracle::needsReceiverBudget).
+struct ReceiverBudget {
+  double radiosity = 0;   // the receiver's, largest channel
+  double totalError = 0;  // sum of the links' errors in radiosity
+  uint32_t links = 0;
+};
+
 class Oracle {
  public:
   virtual ~Oracle() = default;
@@ -37,10 +49,24 @@ class Oracle {
   // Estimates the link receiver <- sender over the frames both cover. Thread-safe.
   virtual LinkEstimate estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                                 OracleWork& work) const = 0;
+  // Whether a link whose error in its receiver's radiosity is `error` (its estimate times the
+  // receiver's reflectance and the sender's radiosity) must be refined. `tolerance` is
+  // eps * brightest * (1 - the largest reflectance): an error d in a gathered radiosity comes
+  // back about d / (1 - rho) after the bounces. Hanrahan's BF criterion: error > tolerance.
+  virtual bool mustRefine(double error, double tolerance, double brightest,
+                          const ReceiverBudget& receiver) const;
+  virtual bool needsReceiverBudget() const { return false; }
 };
 
-// The names makeOracle knows.
-const std::vector<std::string>& knownOracleNames();
+// An oracle of the registry: its --oracle name, a line for --help, and how to make it.
+struct OracleEntry {
+  std::string name, description;
+  std::function<std::unique_ptr<Oracle>(const Visibility&, const SolverSettings&)> make;
+};
+const std::vector<OracleEntry>& oracleRegistry();
+
+// The names makeOracle knows, in the registry's order.
+std::vector<std::string> knownOracleNames();
 
 // The oracle named by --oracle; throws InputError("--oracle", ...) for an unknown name.
 std::unique_ptr<Oracle> makeOracle(const std::string& name, const Visibility& visibility,

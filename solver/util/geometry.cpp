@@ -1,5 +1,7 @@
 #include "solver/util/geometry.h"
 
+#include <cmath>
+
 namespace strad {
 
 Vec3 Polygon::centroid() const {
@@ -28,6 +30,19 @@ double Polygon::boundingRadius() const {
   double r = 0;
   for (int i = 0; i < count; ++i) r = glm::max(r, glm::length(vertices[i] - c));
   return r;
+}
+
+// True when part of `b` lies strictly in front of `a`'s plane.
+static bool partlyInFront(const Polygon& a, const Polygon& b) {
+  const Vec3 n = a.normal(), c = a.centroid();
+  const double scale = 1e-9 * std::sqrt(a.area() + b.area());
+  for (int i = 0; i < b.count; ++i)
+    if (glm::dot(b.vertices[i] - c, n) > scale) return true;
+  return false;
+}
+
+bool faceEachOther(const Polygon& a, const Polygon& b) {
+  return partlyInFront(a, b) && partlyInFront(b, a);
 }
 
 }  // namespace strad

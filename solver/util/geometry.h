@@ -30,6 +30,10 @@ struct Polygon {
   double boundingRadius() const;
 };
 
+// True when part of each lies strictly in front of the other's plane: light can pass between
+// their fronts.
+bool faceEachOther(const Polygon& a, const Polygon& b);
+
 // A ray with an origin and a direction of unit length.
 struct Ray {
   Vec3 origin, direction;

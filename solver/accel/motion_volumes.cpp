@@ -1,4 +1,4 @@
-#include "solver/scene/motion_volumes.h"
+#include "solver/accel/motion_volumes.h"
 
 #include <algorithm>
 #include <bit>
@@ -10,41 +10,41 @@ MotionVolumes::MotionVolumes(const Placement& placement) {
   const int frames = placement.frames();
   for (uint32_t o = 0; o < scene.objects.size(); ++o) {
     if (!placement.objectMoves(o)) continue;
-    Mover m;
-    m.group = placement.motionGroup(o);
-    std::vector<BoundingBox> boxes(frames);
     const Object& object = scene.objects[o];
+    movers_.push_back({placement.motionGroup(o), object.firstFace, object.faceCount});
+    std::vector<std::vector<BoundingBox>> sweep;
+    std::vector<BoundingBox> boxes(frames);
     for (int k = 0; k < frames; ++k)
       for (uint32_t f = object.firstFace; f < object.firstFace + object.faceCount; ++f)
         boxes[k].extend(placement.facePolygon(f, k));
-    m.sweep.push_back(std::move(boxes));
+    sweep.push_back(std::move(boxes));
     for (int width = 2; width <= frames; width *= 2) {
-      const auto& half = m.sweep.back();
+      const auto& half = sweep.back();
       std::vector<BoundingBox> level(frames - width + 1);
       for (int k = 0; k + width <= frames; ++k) {
         level[k] = half[k];
         level[k].extend(half[k + width / 2]);
       }
-      m.sweep.push_back(std::move(level));
+      sweep.push_back(std::move(level));
     }
-    movers_.push_back(std::move(m));
+    sweeps_.push_back(std::move(sweep));
   }
 }
 
-BoundingBox MotionVolumes::swept(const Mover& m, int begin, int end) const {
+BoundingBox MotionVolumes::swept(size_t m, int begin, int end) const {
   const int level = std::bit_width(unsigned(end - begin)) - 1;
-  BoundingBox box = m.sweep[level][begin];
-  box.extend(m.sweep[level][end - (1 << level)]);
+  BoundingBox box = sweeps_[m][level][begin];
+  box.extend(sweeps_[m][level][end - (1 << level)]);
   return box;
 }
 
-void MotionVolumes::framesCrossing(const BoundingBox& shaft, uint32_t group, int begin, int end,
+void MotionVolumes::framesCrossing(const Shaft& shaft, uint32_t group, int begin, int end,
                                    std::vector<int>& frames) const {
   frames.clear();
-  for (const Mover& m : movers_) {
-    if (m.group == group || !swept(m, begin, end).overlaps(shaft)) continue;
+  for (size_t m = 0; m < movers_.size(); ++m) {
+    if (movers_[m].group == group || shaft.excludes(swept(m, begin, end))) continue;
     for (int k = begin; k < end; ++k)
-      if (m.sweep[0][k].overlaps(shaft)) frames.push_back(k);
+      if (!shaft.excludes(sweeps_[m][0][k])) frames.push_back(k);
   }
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
