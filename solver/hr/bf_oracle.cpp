@@ -251,9 +251,11 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   total.formFactor = sum / r.frameCount();
   total.timeError = samples > 1 ? hi - lo : 0.0;
   // Bounded by motion volumes: where one may enter the link's shaft, a blocker could take all
-  // of the unoccluded form factor at frames no sample saw.
+  // of the unoccluded form factor at frames no sample saw, beside the spread over space. The
+  // sum exceeds the error over space, so the link splits in time first, until the frames a
+  // volume crosses are apart from those it does not.
   if (options_.boundVisibility && overlap > 1 && visibilityMayChange(pair, begin, end))
-    total.timeError = std::max(total.timeError, unoccluded);
+    total.timeError = std::max(total.timeError, unoccluded) + total.spaceError;
   // A receiver that outlives the sender spreads what it gathers over frames the sender does
   // not exist in: that share of the light is misplaced in time.
   if (overlap < r.frameCount())
