@@ -13,11 +13,12 @@ furniture, of each other and inside the room at every sampled time.
 import os
 import sys
 
-from scenegen.analytic import (check_form_factor_formulas, make_blocker_crossing,
-                               make_blocker_passing, make_furnace,
-                               make_furnace_moving_block, make_parallel_squares,
-                               make_perpendicular_squares, make_static_room)
-from scenegen.cornell import make_cornell
+from scenegen.analytic import (check_form_factor_formulas, make_blocker_blink,
+                               make_blocker_crossing, make_blocker_passing, make_furnace,
+                               make_furnace_moving_block, make_hinged_squares,
+                               make_parallel_squares, make_perpendicular_squares,
+                               make_static_room)
+from scenegen.cornell import make_cornell, make_cornell_moving
 from scenegen.paper_scenes import make_actor, make_light
 from scenegen.validation import SceneError, validate
 from scenegen.writer import write_scene
@@ -33,9 +34,12 @@ def main():
         (make_light(), "light.json"),
         (make_actor(6.0, 150, 2.0, "actor-150"), "actor-150.json"),
         (make_cornell(), "cornell.json"),
+        (make_cornell_moving(), "cornell-moving.json"),
         (make_parallel_squares(1.0), "analytic/parallel-squares.json"),
         (make_parallel_squares(2.0), "analytic/parallel-squares-2x2.json"),
         (make_perpendicular_squares(), "analytic/perpendicular-squares.json"),
+        (make_hinged_squares(1.0), "analytic/hinged-squares-1.json"),
+        (make_hinged_squares(0.01), "analytic/hinged-squares-0.01.json"),
         (make_furnace(0.5), "analytic/furnace-0.5.json"),
         (make_furnace(0.9), "analytic/furnace-0.9.json"),
         (make_furnace(0.99), "analytic/furnace-0.99.json"),
@@ -45,6 +49,7 @@ def main():
         (make_furnace_moving_block(), "analytic/furnace-moving-block.json"),
         (make_blocker_crossing(), "analytic/blocker-crossing.json"),
         (make_blocker_passing(), "analytic/blocker-passing.json"),
+        (make_blocker_blink(), "analytic/blocker-blink.json"),
         (make_static_room(), "analytic/static-room.json"),
     ]
     for scene, relpath in scenes:

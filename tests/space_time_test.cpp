@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "baseline/frame_by_frame.h"
+#include "solver/hr/oracle.h"
 #include "solver/hr/space_time_solve.h"
 #include "solver/scene/scene_builder.h"
 #include "tests/support.h"
@@ -99,18 +100,24 @@ TEST_CASE("a transient blocker splits time around its frames only", "[spacetime]
   CHECK(splits > 0);
 }
 
-TEST_CASE("furnace with a moving block: B = E / (1 - rho) at every frame", "[spacetime]") {
+TEST_CASE("furnace with a moving block: B = E / (1 - rho) at every frame, with every oracle",
+          "[spacetime]") {
   const Scene scene = test::analyticScene("furnace-moving-block");
-  SolverSettings settings;
-  settings.minArea = 0.01;  // keeps the test quick
-  const Solution st = solveSpaceTime(SolveSetup(scene, settings));
-  for (const ObjectRadiosity& o : st.objects)
-    for (int k = 0; k < st.frames; ++k) {
-      INFO(o.name << " frame " << k);
-      // Frame by frame gets within 0.1 % here; space-time's sampled frames for the tumbling
-      // block's links leave up to about 1.3 % (docs/known-issues.md).
-      CHECK(o.perFrame[k].x == Approx(2.0).epsilon(0.02));
-    }
+  for (const std::string& oracle : knownOracleNames()) {
+    SolverSettings settings;
+    settings.minArea = 0.04;  // keeps the test quick: time splits, not space, cost here
+    settings.oracle = oracle;
+    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+    // Frame by frame gets within 0.1 % here. The BF oracles' sampled frames for the tumbling
+    // block's links leave up to about 1.3 % (docs/known-issues.md); the motion volumes split
+    // those links in time until the frames that see the block are apart.
+    const double tolerance = oracle == "volumes" ? 0.002 : 0.02;
+    for (const ObjectRadiosity& o : st.objects)
+      for (int k = 0; k < st.frames; ++k) {
+        INFO(oracle << ": " << o.name << " frame " << k);
+        CHECK(o.perFrame[k].x == Approx(2.0).epsilon(tolerance));
+      }
+  }
 }
 
 TEST_CASE("energy balance at every frame of a moving scene", "[spacetime]") {

@@ -1,5 +1,5 @@
-"""Analytic test scenes (emitter-receiver pairs, furnaces, a crossing blocker, a static room) and
-the exact form factors and radiosities their descriptions state."""
+"""Analytic test scenes (emitter-receiver pairs, hinged squares, furnaces, crossing blockers, a
+static room) and the exact form factors and radiosities their descriptions state."""
 
 import math
 import random
@@ -7,7 +7,7 @@ import random
 from .motion import keyframe
 from .scene import Scene, world_aabb
 from .validation import check
-from .vectors import normalized
+from .vectors import cross, dot, length, normalized, sub
 
 
 def ff_parallel_rectangles(a, b, c):
@@ -31,11 +31,54 @@ def ff_perpendicular_rectangles(h, w, l):
             0.25 * math.log(log_term)) / (math.pi * W)
 
 
+def ff_point_polygon(p, n, polygon):
+    """Lambert's contour integral: the form factor from a differential area at p with normal n
+    to a polygon wholly in front of it."""
+    total = 0.0
+    for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+        ra, rb = sub(a, p), sub(b, p)
+        c = cross(ra, rb)
+        if length(c) > 0:
+            total += math.atan2(length(c), dot(ra, rb)) * dot(n, c) / length(c)
+    return abs(total) / (2.0 * math.pi)
+
+
+def graded_rule(cells):
+    """Composite 3-point Gauss-Legendre on [0, 1] through a map that clusters the points at
+    both ends (smoothstep applied twice): boundary layers as thin as 1e-5 are resolved."""
+    gauss = ((-math.sqrt(0.6), 5 / 9), (0.0, 8 / 9), (math.sqrt(0.6), 5 / 9))
+    g, dg = (lambda u: u * u * (3 - 2 * u)), (lambda u: 6 * u * (1 - u))
+    points = []
+    for k in range(cells):
+        for x, w in gauss:
+            u = (k + (x + 1) / 2) / cells
+            points.append((g(g(u)), w / (2 * cells) * dg(g(u)) * dg(u)))
+    return points
+
+
+def ff_hinged_squares(degrees, cells=40):
+    """From one unit square to another sharing an edge, the two at `degrees` apart: the point
+    form factor integrated over the receiver by graded_rule (no closed form at any angle is
+    simpler; the strip formula 1 - sin(theta / 2) ignores the squares' ends)."""
+    th = math.radians(degrees)
+    emitter = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)]
+    d, n = (math.cos(th), 0.0, math.sin(th)), (math.sin(th), 0.0, -math.cos(th))
+    rule = graded_rule(cells)
+    return sum(ws * wv * ff_point_polygon((s * d[0], v, s * d[2]), n, emitter)
+               for s, ws in rule for v, wv in rule)
+
+
 def check_form_factor_formulas():
     """Both formulas against their known values for unit and 2 x 2 squares."""
     check(abs(ff_parallel_rectangles(1, 1, 1) - 0.19982) < 5e-5, "parallel formula")
     check(abs(ff_parallel_rectangles(2, 2, 1) - 0.41525) < 5e-5, "parallel 2x2 formula")
     check(abs(ff_perpendicular_rectangles(1, 1, 1) - 0.20004) < 5e-5, "perpendicular formula")
+    # The hinged squares' quadrature at 90 degrees against the closed form, and converged.
+    check(abs(ff_hinged_squares(90.0) - ff_perpendicular_rectangles(1, 1, 1)) < 1e-8,
+          "hinged squares at 90 degrees")
+    for degrees in (1.0, 0.01):
+        check(abs(ff_hinged_squares(degrees) - ff_hinged_squares(degrees, 80)) < 1e-7,
+              "hinged squares' quadrature at %g degrees" % degrees)
 
 
 def pair_materials(s):
@@ -80,6 +123,26 @@ def make_perpendicular_squares():
            emit_normal=(0, 1, 0))
     s.rect("receiver_square", "receiver", "x", 0.0, (0.0, 1.0), (0.0, 1.0), +1)
     s.set_camera((2.5, 1.8, 2.8), (0.3, 0.3, 0.5), 50)
+    return s
+
+
+def make_hinged_squares(degrees):
+    """Two unit squares sharing an edge at a grazing angle (issue 9's item 7)."""
+    th = math.radians(degrees)
+    f = ff_hinged_squares(degrees)
+    d = ("Two unit squares sharing the edge x = z = 0, y in [0, 1], %g degrees apart: the "
+         "emitter at z = 0 (x, y in [0, 1], facing +z) and the receiver leaning over it from the "
+         "shared edge, facing it. Exact form factor F = %.7f (the point form factor integrated "
+         "to 1e-7 over the receiver by a rule graded toward its edges; the strip formula "
+         "1 - sin(theta / 2) = %.7f ignores the squares' ends). %s Exact answer: receiver mean "
+         "radiosity %.7f, emitter 2." % (degrees, f, 1 - math.sin(th / 2), PAIR_RULE, f))
+    s = Scene("hinged-squares-%g" % degrees, d)
+    pair_materials(s)
+    c, z = round(math.cos(th), 12), round(math.sin(th), 12)
+    s.quad("emitter_square", "emitter", [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)],
+           emit_normal=(0, 0, 1))
+    s.quad("receiver_square", "receiver", [(0, 0, 0), (0, 1, 0), (c, 1, z), (c, 0, z)])
+    s.set_camera((0.5, -2.0, 1.0), (0.5, 0.5, 0.0), 50, up=(0, 0, 1))
     return s
 
 
@@ -205,6 +268,22 @@ def make_blocker_passing():
         "A scene of 8 faces for the workflow's CI sweep. %s Exact answer at frames 0 and 3: "
         "receiver mean radiosity F = %.6f, emitter 2." % (PAIR_RULE, ff_parallel_rectangles(
             1.0, 1.0, 1.0)))
+    return s
+
+
+def make_blocker_blink():
+    """A shadow that lasts one frame: what sampled visibility can miss between its samples."""
+    away, centre = BLOCKER_AWAY, BLOCKER_CENTRE
+    s = blocker_scene("blocker-blink", 2.0, 20,
+                      [(0.0, away), (0.9, away), (1.0, centre), (1.1, away)], (10,))
+    fb = blocked_reference(1.0, s)
+    s.description = (
+        "The squares and blocker of blocker-crossing, 2 s in 20 frames (frame k at t = k/10 s): "
+        "the blocker is far to the side but at t = 1.0, where it passes between the squares, "
+        "so the shadow lasts exactly frame 10. %s Exact answer at every frame but 10: receiver "
+        "mean radiosity F = %.6f, emitter 2. At frame 10 the receiver's mean radiosity is the "
+        "unoccluded form factor, about %.4f (Monte Carlo by the generator, 200,000 stratified "
+        "samples, +-0.001)." % (PAIR_RULE, ff_parallel_rectangles(1.0, 1.0, 1.0), fb))
     return s
 
 

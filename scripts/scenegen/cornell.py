@@ -2,6 +2,7 @@
 
 import math
 
+from .motion import keyframe
 from .scene import Scene
 from .validation import check
 from .vectors import add, mul
@@ -88,4 +89,23 @@ def make_cornell():
     s.room = ((-0.001, -0.001, -0.001), (0.557, 0.55, 0.56))
     fov = math.degrees(2.0 * math.atan(0.0125 / 0.035))
     s.set_camera((0.278, 0.273, -0.8), (0.278, 0.273, 0.0), round(fov, 3))
+    return s
+
+
+def make_cornell_moving():
+    """The Cornell box with a small cube that flies across it under the light: a moving
+    shadow over the floor and the blocks, and a moving occluder of the light itself."""
+    s = make_cornell()
+    s.name = "cornell-moving"
+    s.animation = {"duration": 2.0, "frames": 30}
+    s.description = (
+        "The Cornell box of cornell.json with a white 0.08 m cube that flies from the left wall "
+        "to the right one over 2 s (30 frames, frame k at t = k/15 s), 0.1 m under the ceiling "
+        "and turning about the vertical: it passes under the light at t = 1 s, so its shadow "
+        "sweeps the floor and the blocks and the light is partly hidden for a few frames. For "
+        "comparing oracles on a moving shadow in a closed room (issue 8); no exact answer.")
+    y, z = 0.40, 0.28
+    motion = {"keyframes": [keyframe(0.0, (0.08, y, z), 0.0),
+                            keyframe(2.0, (0.48, y, z), 90.0)]}
+    s.box("flying_cube", "white", (-0.04, -0.04, -0.04), (0.04, 0.04, 0.04), motion=motion)
     return s

@@ -1,0 +1,103 @@
+// The oracles against what each promises (docs/oracles.md): the motion-volume oracle misses no
+// transient shadow, the receiver-aware one refines dim receivers, and every name in the
+// registry makes its oracle.
+#include "solver/hr/oracle.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "baseline/frame_by_frame.h"
+#include "solver/analysis/radiosity_lookup.h"
+#include "solver/hr/space_time_solve.h"
+#include "solver/scene/scene_builder.h"
+#include "solver/util/error.h"
+#include "tests/support.h"
+
+using namespace strad;
+
+namespace {
+
+// The receiver square's mean radiosity at each frame (the pair scenes' object 1).
+std::vector<double> receiverPerFrame(const Solution& solution) {
+  std::vector<double> perFrame;
+  for (const Rgb& b : solution.objects[1].perFrame) perFrame.push_back(b.x);
+  return perFrame;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the motion-volume oracle sees a one-frame shadow at that frame, as per-frame "
+    "visibility does",
+    "[oracle]") {
+  // blocker-blink: the blocker is between the squares at frame 10 only. Frame by frame casts
+  // rays at every frame: the brute force. The description gives F = 0.199825 unshadowed and
+  // about 0.1266 (+-0.001, Monte Carlo) at frame 10.
+  const Scene scene = test::analyticScene("blocker-blink");
+  SolverSettings settings;
+  settings.oracle = "volumes";
+  const SolveSetup setup(scene, settings);
+  const std::vector<double> perFrame = receiverPerFrame(solveFrameByFrame(setup));
+  const std::vector<double> spaceTime = receiverPerFrame(solveSpaceTime(setup));
+  for (int k = 0; k < scene.animation.frames; ++k) {
+    INFO("frame " << k);
+    CHECK(spaceTime[k] == Approx(perFrame[k]).epsilon(0.02));
+    if (k == 10) {
+      CHECK(perFrame[k] == Approx(0.1266).epsilon(0.03));
+      CHECK(spaceTime[k] == Approx(0.1266).epsilon(0.03));
+    } else {
+      CHECK(spaceTime[k] == Approx(0.199825).epsilon(0.002));
+    }
+  }
+}
+
+TEST_CASE("the receiver-aware oracle refines a dim receiver that bf leaves coarse", "[oracle]") {
+  // An emitter square (2 W/m^2) lights a parallel unit square 1 m away whose reflectance is
+  // 0.02: its radiosity, about 0.008, is 1/250 of the brightest, so BF's threshold, relative
+  // to the brightest, lets one link light it evenly. Its centre is brighter than its mean by
+  // a fifth: 0.02 * 2 * F(centre), F(centre) = 4 (1 / 2 pi) (2 x / sqrt(1 + x^2))
+  // atan(x / sqrt(1 + x^2)) at x = 1/2, the point form factor of four 0.5 m squares.
+  SceneBuilder b("dim-receiver");
+  const uint32_t emitter = b.material("emitter", 0, 2), dim = b.material("dim", 0.02);
+  b.object("emitter").quad(emitter, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  b.object("receiver").quad(dim, {0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1});
+  const Scene scene = b.build();
+  const double x = 0.5 / std::sqrt(1.25);
+  const double centre = 0.02 * 2 * (4 / (2 * M_PI)) * 2 * x * std::atan(x);
+  const auto centreError = [&](const std::string& oracle, uint64_t& elements) {
+    SolverSettings settings;
+    settings.oracle = oracle;
+    settings.eps = 0.01;
+    const SolveSetup setup(scene, settings);
+    const auto solver = solveOneFrame(setup, 0);
+    elements = solver->hierarchy().size();
+    const Rgb b = RadiosityLookup(solver->hierarchy()).radiosity(1, Vec2(0.5), 0);
+    return std::abs(b.x - centre) / centre;
+  };
+  uint64_t bfElements = 0, receiverElements = 0;
+  const double bfError = centreError("bf", bfElements);
+  const double receiverError = centreError("bf-receiver", receiverElements);
+  CHECK(bfElements == 2);  // neither square split
+  CHECK(bfError > 0.1);
+  CHECK(receiverElements > 2);
+  CHECK(receiverError < 0.05);
+}
+
+TEST_CASE("every registered oracle is made by its name, and an unknown name lists them",
+          "[oracle]") {
+  const Scene scene = test::analyticScene("parallel-squares");
+  const Placement placement(scene);
+  const Visibility visibility(placement);
+  const SolverSettings settings;
+  const std::vector<std::string> names = knownOracleNames();
+  CHECK(names.size() == oracleRegistry().size());
+  for (const std::string& name : names)
+    CHECK(makeOracle(name, visibility, settings)->name() == name);
+  try {
+    makeOracle("nonsense", visibility, settings);
+    FAIL("an unknown oracle was made");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const std::string& name : names) CHECK(message.find(name) != std::string::npos);
+  }
+}
