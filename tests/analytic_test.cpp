@@ -24,12 +24,16 @@ struct AnalyticCase {
 };
 
 // The exact values come from the scenes' descriptions (scripts/scenegen/analytic.py computes
-// them from the closed forms: parallel and perpendicular rectangles, E / (1 - rho)).
+// them from the closed forms: parallel and perpendicular rectangles, E / (1 - rho); the hinged
+// squares' from a quadrature converged to 1e-7).
 const std::vector<AnalyticCase>& analyticCases() {
   static const std::vector<AnalyticCase> cases = {
       {"parallel-squares", {"receiver_square"}, 0.199825, 1e-4, 1e-3},
       {"parallel-squares-2x2", {"receiver_square"}, 0.415253, 1e-4, 1e-3},
       {"perpendicular-squares", {"receiver_square"}, 0.200044, 1e-4, 1e-4},
+      // Grazing: squares sharing an edge at 1 and at 0.01 degrees.
+      {"hinged-squares-1", {"receiver_square"}, 0.9829972, 1e-4, 1e-3},
+      {"hinged-squares-0.01", {"receiver_square"}, 0.9998255, 1e-4, 1e-3},
       {"furnace-0.5", {"furnace_box"}, 2.0, 1e-3, 4e-3},
       {"furnace-0.9", {"furnace_box"}, 10.0, 1e-3, 1e-2},
       {"furnace-0.99", {"furnace_box"}, 100.0, 1e-3, 1e-2},
@@ -110,6 +114,12 @@ TEST_CASE("analytic: parallel 2x2 squares", "[analytic]") {
 }
 TEST_CASE("analytic: perpendicular squares", "[analytic]") {
   checkAnalyticCase("perpendicular-squares");
+}
+TEST_CASE("analytic: squares hinged at 1 degree", "[analytic]") {
+  checkAnalyticCase("hinged-squares-1");
+}
+TEST_CASE("analytic: squares hinged at 0.01 degrees", "[analytic]") {
+  checkAnalyticCase("hinged-squares-0.01");
 }
 TEST_CASE("analytic: furnace at rho 0.5", "[analytic]") {
   checkAnalyticCase("furnace-0.5");
