@@ -9,7 +9,7 @@ python: /usr/bin/python3
 # never because the binary did: a reference is a converged answer, not a speed. Bump
 # `generation` when the solver's converged answer changes (a fix in the form factors, say).
 reference:
-  generation: 1
+  generation: 2
   stride: 5
   eps: 0.0001
   min_area: 0.0005
