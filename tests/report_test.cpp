@@ -53,6 +53,7 @@ TEST_CASE("a solve report holds every key SPEC section 3 requires, from the Solu
     CHECK(report["settings"].contains(key));
   CHECK(report["timing"]["total_s"] == 1.5);
   CHECK(report["timing"]["gather_s"] == 0.25);
+  CHECK(report["timing"]["refine_overhead_s"] == 0.125);
   for (const char* key : {"refine_s", "visibility_s", "form_factor_s", "push_pull_s"})
     CHECK(report["timing"][key] == 0.0);
   CHECK(report["memory"]["peak_rss_bytes"] == 1 << 24);
@@ -94,6 +95,7 @@ TEST_CASE("a report written to a file reads back equal, leaving no temporary fil
   CHECK(solution.settings.eps == sample.settings.eps);
   CHECK(solution.settings.oracle == sample.settings.oracle);
   CHECK(solution.timing.gather_s == sample.timing.gather_s);
+  CHECK(solution.timing.refineOverhead_s == sample.timing.refineOverhead_s);
   CHECK(solution.counts.timeSplits == sample.counts.timeSplits);
   CHECK(solution.peakRssSource == sample.peakRssSource);
   REQUIRE(solution.objects.size() == 2);

@@ -15,6 +15,7 @@ inline Solution sampleSolution() {
   s.settings.threads = 1;
   s.timing.total_s = 1.5;
   s.timing.gather_s = 0.25;
+  s.timing.refineOverhead_s = 0.125;
   s.counts.elements = 42;
   s.counts.links = 420;
   s.counts.timeSplits = 3;

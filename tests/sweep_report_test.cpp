@@ -119,6 +119,30 @@ TEST_CASE("a sweep reads back as written, with its fronts and levels", "[referen
   CHECK(json["fronts"][1]["runs"] == nlohmann::json::array({3, 4}));
 }
 
+TEST_CASE("each space-time oracle's equal-error speedup is read off its own front",
+          "[reference-report]") {
+  const Scene scene = test::analyticScene("blocker-passing");
+  // Static t = 2 / e; oracle "a" t = 0.5 / e (4x), oracle "b" t = 1 / e (2x).
+  std::vector<SweepRun> runs = {
+      run("static", 0.001, 20, 0.1),    run("static", 0.0005, 40, 0.05),
+      run("spacetime", 0.001, 5, 0.1),  run("spacetime", 0.0005, 10, 0.05),
+      run("spacetime", 0.001, 10, 0.1), run("spacetime", 0.0005, 20, 0.05)};
+  for (size_t i = 2; i < runs.size(); ++i) runs[i].solution.settings.oracle = i < 4 ? "a" : "b";
+  const nlohmann::json reference = referenceSummaryToJson(handMadeReference(scene), "ref.json");
+  const nlohmann::json sweep =
+      makeSweepReport(runs, reference, {0.07}, scene, test::sampleContext());
+  const nlohmann::json& byOracle = sweep["equal_error_speedup_by_oracle"];
+  REQUIRE(byOracle.size() == 2);
+  for (const auto& [oracle, speedup] : {std::pair{"a", 4.0}, std::pair{"b", 2.0}}) {
+    INFO("oracle " << oracle);
+    REQUIRE(byOracle[oracle].size() == 2);  // the static default run's 10 % and 7 %
+    for (const nlohmann::json& level : byOracle[oracle])
+      CHECK(level["speedup"].get<double>() == Approx(speedup));
+  }
+  // The combined front is oracle a's, which dominates.
+  CHECK(sweep["equal_error_speedup"][1]["speedup"].get<double>() == Approx(4));
+}
+
 TEST_CASE("the reference's error is recovered from a synthetic convergence study",
           "[reference-report]") {
   // Errors e f^p and e f^2p, independent of the reference's e: the differences are their

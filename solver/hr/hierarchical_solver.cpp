@@ -600,6 +600,10 @@ void HierarchicalSolver::solve(const Progress& progress) {
   }
   timing_.visibility_s = double(work_.visibilityTicks) * secondsPerTick();
   timing_.formFactor_s = double(work_.formFactorTicks) * secondsPerTick();
+  // PhaseTimes says why. The tick rate, measured over a millisecond, could take a near-zero
+  // overhead below zero.
+  timing_.refineOverhead_s = std::max(
+      0.0, timing_.refine_s - (timing_.visibility_s + timing_.formFactor_s) / workerThreads());
   timing_.total_s = secondsSince(start);
   progress_ = {};
 }

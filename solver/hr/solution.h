@@ -26,8 +26,20 @@ struct ProgressReport {
 using Progress = std::function<void(const ProgressReport&)>;
 
 struct PhaseTimes {
-  double refine_s = 0, visibility_s = 0, formFactor_s = 0, gather_s = 0, pushPull_s = 0;
-  double total_s = 0;
+  // Wall-clock seconds of the phases; refine_s includes the initial links and the estimates of
+  // every link made.
+  double refine_s = 0, gather_s = 0, pushPull_s = 0, total_s = 0;
+  // Thread-seconds inside visibility and form factors: tick counts summed over the worker
+  // threads, so with T threads up to T times the wall time those parts of refinement take.
+  double visibility_s = 0, formFactor_s = 0;
+  // Refinement outside visibility and form factors, in wall-clock seconds:
+  // refine_s - (visibility_s + formFactor_s) / T, T the worker threads the solve had. Of the
+  // T x refine_s thread-seconds refinement had, what visibility and form factors did not use
+  // went to the rest of refinement or to threads idle beside a serial part: per thread, the
+  // wall time that costs (exact at one thread). Not a timed interval, since visibility and
+  // form factors run interleaved with the rest of every estimate; not from single-threaded
+  // runs only, since the workflow's benches use two threads.
+  double refineOverhead_s = 0;
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
 
@@ -40,6 +52,7 @@ void forEachField(Visit&& visit,
   visit("refine_s", t.refine_s...);
   visit("visibility_s", t.visibility_s...);
   visit("form_factor_s", t.formFactor_s...);
+  visit("refine_overhead_s", t.refineOverhead_s...);
   visit("gather_s", t.gather_s...);
   visit("push_pull_s", t.pushPull_s...);
 }

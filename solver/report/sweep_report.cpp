@@ -125,10 +125,10 @@ std::string resultSettingsKey(const SolverSettings& settings) {
 }
 
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
-                                         const std::vector<double>& givenLevels,
-                                         const Scene& scene) {
+                                         const std::vector<double>& givenLevels, const Scene& scene,
+                                         const std::string& oracle) {
   const std::vector<TradePoint> staticFront = paretoFront(pointsOf(runs, "static"));
-  const std::vector<TradePoint> spacetimeFront = paretoFront(pointsOf(runs, "spacetime"));
+  const std::vector<TradePoint> spacetimeFront = paretoFront(pointsOf(runs, "spacetime", oracle));
   std::vector<SweepLevel> levels;
   if (const auto i = defaultRun(runs, "static", scene))
     levels.push_back({kStaticDefault,
@@ -166,6 +166,15 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
   json levels = json::array();
   for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene))
     levels.push_back(levelToJson(level));
+  // Each space-time oracle's own front against the static one, when the sweep ran several.
+  json byOracle = json::object();
+  std::set<std::string> oracles;
+  for (const SweepRun& r : runs)
+    if (r.solution.mode == "spacetime") oracles.insert(r.solution.settings.oracle);
+  if (oracles.size() > 1)
+    for (const std::string& oracle : oracles)
+      for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene, oracle))
+        byOracle[oracle].push_back(levelToJson(level));
   return {{"format", kSweepFormat},
           {"scene", scene.name},
           {"scene_hash", scene.contentHash},
@@ -176,6 +185,7 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
           {"fronts", frontsToJson(runs)},
           {"default_runs", std::move(defaults)},
           {"equal_error_speedup", std::move(levels)},
+          {"equal_error_speedup_by_oracle", std::move(byOracle)},
           {"definitions",
            {{"error",
              "per reference frame, relative RMS difference of the leaf radiosity against the "
@@ -190,7 +200,9 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
             {"equal_error_speedup",
              "time each mode's front needs to reach the error, interpolated log-log between "
              "the runs that bracket it, and static_s / spacetime_s; a front that does not "
-             "bracket the error is listed in unreached"}}},
+             "bracket the error is listed in unreached"},
+            {"equal_error_speedup_by_oracle",
+             "the same with each space-time oracle's own front, when the sweep ran several"}}},
           {"run", runToJson(context.run)}};
 }
 

@@ -31,9 +31,10 @@ struct SweepLevel {
 
 // The error levels the sweep reads the fronts at: the static default run's max_rel_rms when
 // the sweep has that run (at the defaults as `scene` resolves them), then `givenLevels`.
+// The space-time front is that of `oracle`'s runs, or of all of them when it is empty.
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
-                                         const std::vector<double>& givenLevels,
-                                         const Scene& scene);
+                                         const std::vector<double>& givenLevels, const Scene& scene,
+                                         const std::string& oracle = "");
 
 // The "accuracy" object a solve report judged against a reference carries: "reference"
 // (referenceSummaryToJson), "error", "smooth_error", "flicker", "evaluation_s".

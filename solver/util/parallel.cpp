@@ -6,6 +6,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
 namespace strad {
 
 void parallelForChunks(size_t n, size_t grain,
@@ -22,6 +24,12 @@ int workerIndex() {
 
 int workerSlots() {
   return tbb::this_task_arena::max_concurrency();
+}
+
+int workerThreads() {
+  const size_t allowed =
+      tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  return int(std::min<size_t>(allowed, size_t(workerSlots())));
 }
 
 struct ThreadLimit::Impl {

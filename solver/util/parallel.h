@@ -26,6 +26,10 @@ void parallelFor(size_t n, const Body& body, size_t grain = 64) {
 int workerIndex();
 int workerSlots();
 
+// The worker threads a parallel loop may run on now: the ThreadLimit's count, at most the
+// slots of the calling thread's arena.
+int workerThreads();
+
 // Caps the worker threads for its lifetime: `threads` of them, or all cores for 0.
 class ThreadLimit {
  public:
