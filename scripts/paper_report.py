@@ -21,6 +21,9 @@ import sys
 import time
 
 SCENES = ("actor", "light")
+# The scenes the oracles are compared on: the paper's two, the Cornell box with a flying cube,
+# and a shadow lasting one frame (scripts/make_scenes.py).
+ORACLE_SCENES = SCENES + ("cornell-moving", "blocker-blink")
 MB = 1024.0 * 1024.0
 
 # The paper's figures (Damez & Sillion 1999, section 4): per scene, the frame-by-frame time
@@ -202,6 +205,29 @@ class Figures:
             self.finish_panel(ax, scene, "max error over reference frames (%, non-emitting faces)",
                               "time for the whole animation (s)")
         return self.save(figure, "pareto.png")
+
+    def oracle_fronts(self, sweeps):
+        """Each space-time oracle's front beside frame by frame's, log-log."""
+        figure, panels = self.scene_panels(sweeps, 4)
+        for ax, (scene, sweep) in panels:
+            runs = sweep["runs"]
+            for front in sweep["fronts"]:
+                if front["mode"] == "static":
+                    label, style = "frame by frame", {"color": "black", "ls": "--"}
+                elif len(front["oracles"]) == 1:
+                    label, style = "space-time, " + front["oracles"][0], {}
+                else:
+                    continue
+                ax.plot([100 * runs[i]["error"]["max_rel_rms"] for i in front["runs"]],
+                        [runs[i]["timing"]["total_s"] for i in front["runs"]], "-o",
+                        label=label, markersize=4, **style)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            plain = self.ticker.FuncFormatter(lambda value, _: "%g" % value)
+            ax.xaxis.set_major_formatter(plain)
+            ax.yaxis.set_major_formatter(plain)
+            self.finish_panel(ax, scene, "max error over reference frames (%)", "time (s)")
+        return self.save(figure, "oracle-fronts.png")
 
     def table1_sensitivity(self, lifetimes):
         """Table 1's constant fractions against the energy threshold, the paper's as lines."""
@@ -404,8 +430,64 @@ def section_trade(sweeps, figures):
     return out
 
 
+def oracle_runs_at(sweep, settings):
+    """The space-time runs at `settings`' eps and min area, one per oracle."""
+    return [(i, r) for i, r in enumerate(sweep["runs"])
+            if r["mode"] == "spacetime" and r["settings"]["eps"] == settings["eps"]
+            and r["settings"]["min_area"] == settings["min_area"]]
+
+
+def section_oracles(sweeps, figures):
+    out = ["\n## 2. Refinement oracles compared (issue 8)\n\n"]
+    sweeps = [(s, r) for s, r in sweeps if r.get("equal_error_speedup_by_oracle")]
+    if not sweeps:
+        return out + ["No sweep with several space-time oracles found.\n"]
+    out.append(
+        "Every oracle of `strad --help` (docs/oracles.md) swept in space-time against the same "
+        "frame-by-frame runs and the same converged reference, as in section 1. The speedup "
+        "of an oracle is read off its own front (`equal_error_speedup_by_oracle`).\n\n")
+    if figures.available():
+        out.append("![Each oracle's front](%s)\n\n" % figures.oracle_fronts(sweeps))
+    rows = []
+    for scene, sweep in sweeps:
+        for oracle, entries in sorted(sweep["equal_error_speedup_by_oracle"].items()):
+            cells = []
+            for entry in entries:
+                cells.append("%.2fx at %s" % (entry["speedup"], percent(entry["error"]))
+                             if "speedup" in entry else "n/a at %s" % percent(entry["error"]))
+            rows.append([scene, oracle] + ["; ".join(cells)])
+    out.append("### Equal-error speedup over frame by frame, per oracle\n\n")
+    out.append(table(["scene", "oracle", "speedup at error (first: frame by frame's default "
+                      "run, where swept)"], rows))
+    out.append("### Each oracle at the same settings\n\n")
+    rows = []
+    for scene, sweep in sweeps:
+        runs = sweep["runs"]
+        default = sweep["default_runs"].get("spacetime")
+        settings = runs[default]["settings"] if default is not None else next(
+            r["settings"] for r in runs if r["mode"] == "spacetime")
+        fronts = {f["oracles"][0]: set(f["runs"]) for f in sweep["fronts"]
+                  if f["mode"] == "spacetime" and len(f["oracles"]) == 1}
+        for i, r in oracle_runs_at(sweep, settings):
+            c = r["counts"]
+            rows.append([scene, r["settings"]["oracle"], "eps %g, min area %g" % (
+                r["settings"]["eps"], r["settings"]["min_area"]),
+                seconds(r["timing"]["total_s"]), percent(r["error"]["max_rel_rms"]),
+                percent(r["flicker"]), "{:,}".format(c["links"]), "{:,}".format(c["time_splits"]),
+                "{:,}".format(c["pushdowns"]), megabytes(r["memory"]["hierarchy_bytes"]),
+                "yes" if i in fronts.get(r["settings"]["oracle"], ()) else ""])
+    out.append(table(["scene", "oracle", "settings", "time", "error, max", "flicker", "links",
+                      "time splits", "pushdowns", "elements + links", "on its front"], rows))
+    out.append(
+        "BLOCKER-BLINK's shadow lasts frame 10 only, a reference frame: an oracle that misses "
+        "it, or spreads it into its neighbours, shows there as a large max error. Pushdowns are "
+        "the links moved down to children of an element already split the other way (issue "
+        "8.3, not done: docs/oracles.md).\n")
+    return out
+
+
 def section_results(benches):
-    out = ["\n## 2. Both modes, same settings (the paper's section 4 results)\n\n"]
+    out = ["\n## 3. Both modes, same settings (the paper's section 4 results)\n\n"]
     if not benches:
         return out + ["No bench report found.\n"]
     rows = []
@@ -474,17 +556,21 @@ def section_results(benches):
             t = r[mode]["timing"]
             rows.append([scene.upper(), mode, "%.2f" % t["total_s"], "%.2f" % t["refine_s"],
                          "%.2f" % t["visibility_s"], "%.2f" % t["form_factor_s"],
-                         "%.2f" % t["gather_s"], "%.2f" % t["push_pull_s"]])
+                         "%.2f" % t["refine_overhead_s"], "%.2f" % t["gather_s"],
+                         "%.2f" % t["push_pull_s"]])
     out.append(table(["scene", "mode", "total", "refine", "of which visibility",
-                      "of which form factors", "gather", "push-pull"], rows))
+                      "of which form factors", "refine overhead", "gather", "push-pull"], rows))
     out.append("\nRefinement includes the visibility and form factors of the links it creates "
                "(their times summed over the worker threads, so they can exceed refine's wall "
-               "time); total = refine + gather + push-pull.\n")
+               "time); total = refine + gather + push-pull. The refine overhead is refinement "
+               "outside visibility and form factors, per worker thread: refine - (visibility + "
+               "form factors) / threads (bookkeeping, splits, and threads idle beside serial "
+               "parts).\n")
     return out
 
 
 def section_doubling(reports):
-    out = ["\n## 3. Doubling the animation (ACTOR, 75 -> 150 frames)\n\n"]
+    out = ["\n## 4. Doubling the animation (ACTOR, 75 -> 150 frames)\n\n"]
     base, doubled = (fastest_doubling_run(reports, s) for s in ("actor", "actor-150"))
     if base is None or doubled is None:
         return out + ["Not run (needs %s and %s).\n" % (
@@ -527,7 +613,7 @@ def section_doubling(reports):
 
 
 def section_indirect(reports, benches):
-    out = ["\n## 4. Time of the indirect lighting\n\n"]
+    out = ["\n## 5. Time of the indirect lighting\n\n"]
     out.append(
         "Indirect time = total time of the full solve (the bench's) minus the total time of a "
         "*direct-only* solve: the same solve stopped after its second iteration (`strad solve "
@@ -558,7 +644,7 @@ def section_indirect(reports, benches):
 
 
 def section_table1(lifetimes, figures):
-    out = ["\n## 5. Table 1: energy carried by links valid over the whole animation\n\n"]
+    out = ["\n## 6. Table 1: energy carried by links valid over the whole animation\n\n"]
     if not lifetimes:
         return out + ["No lifetimes report found.\n"]
     rows = []
@@ -608,7 +694,7 @@ def section_table1(lifetimes, figures):
 
 
 def section_figures(figures, benches, lifetimes):
-    out = ["\n## 6. Plots\n\n"]
+    out = ["\n## 7. Plots\n\n"]
     if not figures.available():
         return out + ["Not drawn: matplotlib is missing (Debian package python3-matplotlib).\n"]
     if lifetimes:
@@ -623,7 +709,7 @@ def section_figures(figures, benches, lifetimes):
 
 
 def section_frames(reports, benches):
-    out = ["\n## 7. Representative frames (the paper's Fig. 4)\n\n"]
+    out = ["\n## 8. Representative frames (the paper's Fig. 4)\n\n"]
     out.append("Left to right: frame by frame, space-time, and their absolute difference "
                "(times 4, before the same exposure), rendered with `strad render "
                "--side-by-side --smooth` at 320 x 240. The frames are where the modes differ "
@@ -644,7 +730,7 @@ def section_frames(reports, benches):
 
 
 def section_files(reports, wall_time):
-    out = ["\n## 8. The reports\n\n"]
+    out = ["\n## 9. The reports\n\n"]
     names = []
     for root, _, files in os.walk(reports):
         runs = [name for name in files if name.endswith(".json")]
@@ -670,12 +756,14 @@ def write_report(reports, wall_time):
     benches = [(s, r) for s in SCENES for r in [load(bench_path(reports, s))] if r]
     lifetimes = [(s, r) for s in SCENES for r in [load(lifetimes_path(reports, s))] if r]
     sweeps = [(s, r) for s in SCENES for r in [load(sweep_path(reports, s))] if r]
+    oracle_sweeps = [(s, r) for s in ORACLE_SCENES for r in [load(sweep_path(reports, s))] if r]
     figures = Figures(reports)
     parts = ["# strad against Damez & Sillion, \"Space-Time Hierarchical Radiosity\" (1999)\n\n",
              "Generated by `scripts/paper_report.py` from the reports of the workflow "
              "(`scripts/reproduce.sh`). Paper figures are quoted from its section 4 and Table "
              "1.\n\n"]
     parts += section_trade(sweeps, figures)
+    parts += section_oracles(oracle_sweeps, figures)
     parts += section_results(benches)
     parts += section_doubling(reports)
     parts += section_indirect(reports, benches)

@@ -23,6 +23,10 @@ sweeps:
   scenes:
     actor: scenes/actor.json
     light: scenes/light.json
+    # The oracle comparison's (issue 8): a moving object in a closed room, and a shadow that
+    # lasts one frame (frame 10, a reference frame).
+    cornell-moving: scenes/cornell-moving.json
+    blocker-blink: scenes/analytic/blocker-blink.json
   threads: 1            # per solve: two solves side by side on 2 cores time the same work alike
   error_levels: [0.05, 0.1]
   modes:
@@ -33,7 +37,15 @@ sweeps:
     spacetime:
       eps: [0.001, 0.0005, 0.00025]
       min_area: [0.004]
-      oracle: [bf, bf-uniform]
+      oracle: [bf, bf-uniform, volumes, bounded, bf-receiver]
+      # These refine far more at a given eps (ACTOR at eps 0.002, 2 threads: volumes 56 s and
+      # 4.0M links, bounded 85 s and 2.4M, bf-receiver over 150 s; bf at 0.001 takes 9 s).
+      eps_by_oracle:
+        volumes: [0.004, 0.002]
+        bounded: [0.004, 0.002]
+        bf-receiver: [0.004, 0.002]
+      scenes_by_oracle:
+        bf-receiver: [cornell-moving, blocker-blink]
 
 # The paper's comparison besides the sweeps: bench, lifetimes, doubling, direct-only solves,
 # side-by-side renders and reports/paper.md.
