@@ -38,10 +38,11 @@ sweeps:
       eps: [0.001, 0.0005, 0.00025]
       min_area: [0.004]
       oracle: [bf, bf-uniform, volumes, bounded, bf-receiver]
-      # These refine far more at a given eps (ACTOR at eps 0.002, 2 threads: volumes 56 s and
-      # 4.0M links, bounded 85 s and 2.4M, bf-receiver over 150 s; bf at 0.001 takes 9 s).
+      # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
+      # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at
+      # 0.001 takes 11 s).
       eps_by_oracle:
-        volumes: [0.004, 0.002]
+        volumes: [0.004, 0.002, 0.001]
         bounded: [0.004, 0.002]
         bf-receiver: [0.004, 0.002]
       scenes_by_oracle:

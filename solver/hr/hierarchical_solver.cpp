@@ -205,8 +205,15 @@ HierarchicalSolver::Refinement HierarchicalSolver::refinementOf(const Link& link
   }
   if (link.errorIsTemporal()) {
     // The element with the longer life is split (the receiver on a tie): a one-frame element
-    // cannot be.
+    // cannot be. One split in space already would take the link down to its space children,
+    // shrinking the link's form factor, not its life: the error then falls under the
+    // threshold link by link while the light of them all stays on a receiver too coarse in
+    // space and time (a wall lit through a finely split lamp). The other element, when it can
+    // be split in time without that, is split instead.
     const int nr = hierarchy_[r].frameCount(), ns = hierarchy_[s].frameCount();
+    const bool timeR = nr > 1 && hierarchy_[r].split != Split::Space;
+    const bool timeS = ns > 1 && hierarchy_[s].split != Split::Space;
+    if (timeR != timeS) return {timeR ? r : s, Split::Time, true};
     if (nr > 1 || ns > 1) return {ns > nr ? s : r, Split::Time, true};
   }
   const bool canR = splittableInSpace(r), canS = splittableInSpace(s);
