@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "baseline/frame_by_frame.h"
+#include "solver/analysis/evaluation_grid.h"
 #include "solver/analysis/radiosity_lookup.h"
 #include "solver/hr/space_time_solve.h"
 #include "solver/scene/scene_builder.h"
@@ -48,6 +49,37 @@ TEST_CASE(
     } else {
       CHECK(spaceTime[k] == Approx(0.199825).epsilon(0.002));
     }
+  }
+}
+
+TEST_CASE(
+    "space-time approaches frame by frame where motion volumes split time: ACTOR over 5 frames",
+    "[oracle]") {
+  // The two actors cross the room in 5 frames, so motion volumes enter the shafts of most
+  // links and `volumes` splits them down to one-frame elements: its space-time hierarchy is
+  // then close to the frame-by-frame one, and so is its solution (the equivalence of
+  // docs/formulation.md). A link that asked to split a lamp already split in space in time once
+  // went down the lamp's children instead, leaving whole walls flat: 22 % with volumes, 6.7 %
+  // with bf, over the faces that do not emit.
+  Scene scene = loadScene(test::sceneFile("actor.json"));
+  scene.animation.frames = 5;
+  const EvaluationGrid grid(scene, 4);
+  const auto sampled = [&](std::vector<std::vector<Rgb>>& samples) -> SolutionObserver {
+    return [&](const HierarchicalSolver& solver, FrameWindow window) {
+      for (int k = window.begin; k < window.end; ++k)
+        samples.push_back(grid.sample(solver.hierarchy(), k));
+    };
+  };
+  // One-frame links take no time machinery: frame by frame is the same with either oracle.
+  std::vector<std::vector<Rgb>> perFrame;
+  solveFrameByFrame(SolveSetup(scene, SolverSettings{}), {}, sampled(perFrame));
+  for (const auto& [oracle, tolerance] : {std::pair{"volumes", 0.04}, std::pair{"bf", 0.05}}) {
+    SolverSettings settings;
+    settings.oracle = oracle;
+    std::vector<std::vector<Rgb>> spaceTime;
+    solveSpaceTime(SolveSetup(scene, settings), {}, sampled(spaceTime));
+    INFO("oracle " << oracle);
+    CHECK(grid.relativeRms(perFrame, spaceTime, false).max < tolerance);
   }
 }
 

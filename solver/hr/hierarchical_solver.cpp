@@ -205,15 +205,13 @@ HierarchicalSolver::Refinement HierarchicalSolver::refinementOf(const Link& link
   }
   if (link.errorIsTemporal()) {
     // The element with the longer life is split (the receiver on a tie): a one-frame element
-    // cannot be. One split in space already would take the link down to its space children,
-    // shrinking the link's form factor, not its life: the error then falls under the
-    // threshold link by link while the light of them all stays on a receiver too coarse in
-    // space and time (a wall lit through a finely split lamp). The other element, when it can
-    // be split in time without that, is split instead.
+    // cannot be. A sender split in space already would take the link down its space children,
+    // each with a part of the form factor and the same life: link by link the error falls
+    // under the threshold while the light of them all stays on a receiver too coarse in time
+    // and space (a wall lit through a finely split lamp, flat). The receiver is split instead
+    // when it can be: its own space children would keep the form factor whole.
     const int nr = hierarchy_[r].frameCount(), ns = hierarchy_[s].frameCount();
-    const bool timeR = nr > 1 && hierarchy_[r].split != Split::Space;
-    const bool timeS = ns > 1 && hierarchy_[s].split != Split::Space;
-    if (timeR != timeS) return {timeR ? r : s, Split::Time, true};
+    if (ns > nr && hierarchy_[s].split == Split::Space && nr > 1) return {r, Split::Time, true};
     if (nr > 1 || ns > 1) return {ns > nr ? s : r, Split::Time, true};
   }
   const bool canR = splittableInSpace(r), canS = splittableInSpace(s);
