@@ -35,17 +35,18 @@ case $what in
     snakemake_in --configfile "$work/config.yaml" -n -F --quiet >"$work/dry-run.txt" 2>&1 ||
       { cat "$work/dry-run.txt"; exit 1; }
     job_counts "$work/dry-run.txt" >"$work/counts.txt"
-    # 2 scenes x (3 static + 3 eps x 2 oracles space-time) sweep solves; 2 x 3 doubling runs.
+    # 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and volumes, 2 of bounded)
+    # sweep solves, and 2 of bf-receiver on the 2 small scenes; 2 x 3 doubling runs.
     expect_counts "$work/counts.txt" "all 1
 bench 2
 direct_only 4
 doubling 6
 lifetimes 2
 paper 1
-reference 2
+reference 4
 render 2
-sweep 2
-sweep_run 18"
+sweep 4
+sweep_run 60"
     ;;
   sweep)
     # A copy of the binary, to make it newer below.
