@@ -556,7 +556,8 @@ def section_results(benches):
             t = r[mode]["timing"]
             rows.append([scene.upper(), mode, "%.2f" % t["total_s"], "%.2f" % t["refine_s"],
                          "%.2f" % t["visibility_s"], "%.2f" % t["form_factor_s"],
-                         "%.2f" % t["refine_overhead_s"], "%.2f" % t["gather_s"],
+                         "%.2f" % t["refine_overhead_s"] if "refine_overhead_s" in t else "n/a",
+                         "%.2f" % t["gather_s"],
                          "%.2f" % t["push_pull_s"]])
     out.append(table(["scene", "mode", "total", "refine", "of which visibility",
                       "of which form factors", "refine overhead", "gather", "push-pull"], rows))
