@@ -25,6 +25,14 @@ std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, const std::s
   return points;
 }
 
+// The oracles the runs of `mode` used.
+std::set<std::string> oraclesOf(const std::vector<SweepRun>& runs, const std::string& mode) {
+  std::set<std::string> oracles;
+  for (const SweepRun& r : runs)
+    if (r.solution.mode == mode) oracles.insert(r.solution.settings.oracle);
+  return oracles;
+}
+
 json frontToJson(const std::string& mode, const std::vector<std::string>& oracles,
                  const std::vector<TradePoint>& front) {
   json indices = json::array();
@@ -36,9 +44,7 @@ json frontToJson(const std::string& mode, const std::vector<std::string>& oracle
 json frontsToJson(const std::vector<SweepRun>& runs) {
   json fronts = json::array();
   for (const char* mode : kModes) {
-    std::set<std::string> oracles;
-    for (const SweepRun& r : runs)
-      if (r.solution.mode == mode) oracles.insert(r.solution.settings.oracle);
+    const std::set<std::string> oracles = oraclesOf(runs, mode);
     if (oracles.empty()) continue;
     const std::vector<std::string> all(oracles.begin(), oracles.end());
     fronts.push_back(frontToJson(mode, all, paretoFront(pointsOf(runs, mode))));
@@ -168,9 +174,7 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
     levels.push_back(levelToJson(level));
   // Each space-time oracle's own front against the static one, when the sweep ran several.
   json byOracle = json::object();
-  std::set<std::string> oracles;
-  for (const SweepRun& r : runs)
-    if (r.solution.mode == "spacetime") oracles.insert(r.solution.settings.oracle);
+  const std::set<std::string> oracles = oraclesOf(runs, "spacetime");
   if (oracles.size() > 1)
     for (const std::string& oracle : oracles)
       for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene, oracle))
