@@ -35,7 +35,7 @@ case $what in
     snakemake_in --configfile "$work/config.yaml" -n -F --quiet >"$work/dry-run.txt" 2>&1 ||
       { cat "$work/dry-run.txt"; exit 1; }
     job_counts "$work/dry-run.txt" >"$work/counts.txt"
-    # 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and volumes, 2 of bounded)
+    # 4 scenes x (3 static + space-time: 3 eps of bf and bf-uniform, 2 of volumes and bounded)
     # sweep solves, and 2 of bf-receiver on the 2 small scenes; 2 x 3 doubling runs.
     expect_counts "$work/counts.txt" "all 1
 bench 2
@@ -46,7 +46,7 @@ paper 1
 reference 4
 render 2
 sweep 4
-sweep_run 60"
+sweep_run 56"
     ;;
   sweep)
     # A copy of the binary, to make it newer below.
@@ -62,7 +62,7 @@ sweeps:
   error_levels: [0.05, 0.1]
   modes:
     static: {eps: [0.04, 0.02], min_area: [0.02], oracle: [bf]}
-    spacetime: {eps: [0.04, 0.02], min_area: [0.02], oracle: [bf]}
+    spacetime: {eps: [0.04, 0.02], min_area: [default], oracle: [bf]}
 main_job: {enabled: false}
 YAML
     snakemake_in --configfile "$work/config.yaml" -n --quiet >"$work/dry-run.txt" 2>&1 ||
@@ -82,6 +82,9 @@ assert sorted(r["mode"] for r in sweep["runs"]) == ["spacetime"] * 2 + ["static"
 assert all(r["error"]["max_rel_rms"] >= 0 for r in sweep["runs"])
 assert [f["mode"] for f in sweep["fronts"]] == ["static", "spacetime"]
 assert [e["error"] for e in sweep["equal_error_speedup"]] == [0.05, 0.1]
+# `default` solves at the scene-relative default min area.
+areas = {r["mode"]: r["settings"]["min_area"] for r in sweep["runs"]}
+assert areas["static"] == 0.02 and areas["spacetime"] < 0.02, areas
 PY
     # Nothing changed: nothing to do.
     snakemake_in --configfile "$work/config.yaml" -n >"$work/again.txt" 2>&1

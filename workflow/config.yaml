@@ -15,6 +15,12 @@ reference:
   min_area: 0.0005
   grid_spacing: 0.25
   coarser_factor: 2
+# Per scene, reference settings that differ from `reference` (and so its key): the small scenes
+# refine to a scene-relative default min area far under ACTOR's (4e-5 m^2 in the 0.55 m box),
+# so their references go 8x finer than that, judged on a grid that sees a 0.55 m wall.
+reference_by_scene:
+  cornell-moving: {min_area: 5.0e-6, grid_spacing: 0.025}
+  blocker-blink: {min_area: 6.3e-6, grid_spacing: 0.05}
 
 # The sweeps: every scene below, each mode at every combination of its lists, one solve a job
 # (strad solve --reference), assembled by strad sweep --collect. Sized for the main job's budget
@@ -28,21 +34,24 @@ sweeps:
     cornell-moving: scenes/cornell-moving.json
     blocker-blink: scenes/analytic/blocker-blink.json
   threads: 1            # per solve: two solves side by side on 2 cores time the same work alike
-  error_levels: [0.05, 0.1]
+  # Besides these, every sweep reports the error of frame by frame at its defaults (its run at
+  # eps 0.001 and the default min area). ACTOR's and LIGHT's fronts span about 8 to 21 %.
+  error_levels: [0.12, 0.15]
   modes:
     static:
       eps: [0.002, 0.001, 0.0005]
-      min_area: [0.004]
+      # `default`: the scene-relative default (--min-area-fraction), 0.004 m^2 on ACTOR
+      min_area: [default]
       oracle: [bf]
     spacetime:
       eps: [0.001, 0.0005, 0.00025]
-      min_area: [0.004]
+      min_area: [default]
       oracle: [bf, bf-uniform, volumes, bounded, bf-receiver]
       # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
       # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at
-      # 0.001 takes 11 s).
+      # 0.001 takes 11 s; LIGHT, 1 thread: volumes 1137 s at eps 0.001).
       eps_by_oracle:
-        volumes: [0.004, 0.002, 0.001]
+        volumes: [0.004, 0.002]
         bounded: [0.004, 0.002]
         bf-receiver: [0.004, 0.002]
       scenes_by_oracle:
