@@ -331,6 +331,41 @@ def load_reference(sweep):
     return load(sweep["reference"]["file"])
 
 
+def front_of(sweep, mode, oracle=None):
+    """The run indices of a mode's front: space-time's over every oracle, or one oracle's."""
+    for front in sweep["fronts"]:
+        if front["mode"] != mode:
+            continue
+        if mode == "static" or oracle is None or front["oracles"] == [oracle]:
+            return front["runs"]
+    return []
+
+
+def time_bound(sweep, front, level):
+    """When every run of a front is at or below `level` (so no two bracket it), the time the
+    front needs to reach it is at most its fastest run's: that time, else None."""
+    runs = [sweep["runs"][i] for i in front]
+    if not runs or any(r["error"]["max_rel_rms"] > level for r in runs):
+        return None
+    return min(r["timing"]["total_s"] for r in runs)
+
+
+def speedup_cell(sweep, entry, oracle=None):
+    """An equal-error speedup, or a bound on it where a front lies wholly below the level."""
+    if "speedup" in entry:
+        return "**%.2fx**" % entry["speedup"]
+    level = entry["error"]
+    static = entry.get("static_s")
+    spacetime = entry.get("spacetime_s")
+    static_bound = time_bound(sweep, front_of(sweep, "static"), level)
+    spacetime_bound = time_bound(sweep, front_of(sweep, "spacetime", oracle), level)
+    if static is not None and spacetime is None and spacetime_bound:
+        return "at least %.1fx" % (static / spacetime_bound)
+    if spacetime is not None and static is None and static_bound:
+        return "at most %.1fx" % (static_bound / spacetime)
+    return "n/a"
+
+
 def section_trade(sweeps, figures):
     out = ["## 1. The speed/accuracy trade, against converged references\n\n"]
     if not sweeps:
@@ -352,19 +387,20 @@ def section_trade(sweeps, figures):
         for entry in sweep["equal_error_speedup"]:
             label = ("%s (frame by frame's default)" % percent(entry["error"])
                      if entry["level"] == "static default" else percent(entry["error"]))
-            reached = "speedup" in entry
             rows.append([scene.upper(), label,
                          seconds(entry["static_s"]) if "static_s" in entry else "not reached",
                          seconds(entry["spacetime_s"]) if "spacetime_s" in entry
                          else "not reached",
-                         "**%.2fx**" % entry["speedup"] if reached else "n/a",
+                         speedup_cell(sweep, entry),
                          "%.2fx" % PAPER[scene]["speedup"]])
     out.append("### Equal-error speedups\n\n")
     out.append(table(["scene", "error", "frame by frame", "space-time", "speedup",
                       "paper's speedup"], rows))
-    out.append("\"not reached\": no run of that mode's front is at or below that error (or "
-               "every run is below it, so the time it needs is not measured): the sweep's "
-               "grid (workflow/config.yaml) does not bracket it.\n\n")
+    out.append("\"not reached\": no two runs of that mode's front bracket that error, so the "
+               "time it needs is not measured: the sweep's grid (workflow/config.yaml) does "
+               "not bracket it. Where every run of a front is below the error, the front needs "
+               "at most its fastest run's time, which bounds the speedup (\"at least\", \"at "
+               "most\").\n\n")
 
     out.append("### Each mode at its defaults, and the reference\n\n")
     rows = []
@@ -453,8 +489,8 @@ def section_oracles(sweeps, figures):
         for oracle, entries in sorted(sweep["equal_error_speedup_by_oracle"].items()):
             cells = []
             for entry in entries:
-                cells.append("%.2fx at %s" % (entry["speedup"], percent(entry["error"]))
-                             if "speedup" in entry else "n/a at %s" % percent(entry["error"]))
+                cells.append("%s at %s" % (speedup_cell(sweep, entry, oracle).strip("*"),
+                                           percent(entry["error"])))
             rows.append([scene, oracle] + ["; ".join(cells)])
     out.append("### Equal-error speedup over frame by frame, per oracle\n\n")
     out.append(table(["scene", "oracle", "speedup at error (first: frame by frame's default "
