@@ -331,14 +331,10 @@ def load_reference(sweep):
     return load(sweep["reference"]["file"])
 
 
-def front_of(sweep, mode, oracle=None):
-    """The run indices of a mode's front: space-time's over every oracle, or one oracle's."""
-    for front in sweep["fronts"]:
-        if front["mode"] != mode:
-            continue
-        if mode == "static" or oracle is None or front["oracles"] == [oracle]:
-            return front["runs"]
-    return []
+def oracle_front(sweep, oracle):
+    """The run indices of one space-time oracle's own front."""
+    return next((f["runs"] for f in sweep["fronts"]
+                 if f["mode"] == "spacetime" and f["oracles"] == [oracle]), [])
 
 
 def time_bound(sweep, front, level):
@@ -357,11 +353,13 @@ def speedup_cell(sweep, entry, oracle=None):
     level = entry["error"]
     static = entry.get("static_s")
     spacetime = entry.get("spacetime_s")
-    static_bound = time_bound(sweep, front_of(sweep, "static"), level)
-    spacetime_bound = time_bound(sweep, front_of(sweep, "spacetime", oracle), level)
-    if static is not None and spacetime is None and spacetime_bound:
+    spacetime_front = (pooled_front(sweep, "spacetime") if oracle is None
+                       else oracle_front(sweep, oracle))
+    static_bound = time_bound(sweep, pooled_front(sweep, "static"), level)
+    spacetime_bound = time_bound(sweep, spacetime_front, level)
+    if static is not None and spacetime is None and spacetime_bound is not None:
         return "at least %.1fx" % (static / spacetime_bound)
-    if spacetime is not None and static is None and static_bound:
+    if spacetime is not None and static is None and static_bound is not None:
         return "at most %.1fx" % (static_bound / spacetime)
     return "n/a"
 
