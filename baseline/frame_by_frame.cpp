@@ -5,7 +5,8 @@ namespace strad {
 std::unique_ptr<HierarchicalSolver> solveOneFrame(const SolveSetup& setup, int frame,
                                                   const Progress& progress) {
   auto solver = std::make_unique<HierarchicalSolver>(
-      setup.placement(), setup.oracle(), setup.settings(), FrameWindow{frame, frame + 1});
+      setup.placement(), setup.oracle(), withDefaultEps(setup.settings(), kFrameByFrameEps),
+      FrameWindow{frame, frame + 1});
   solver->solve(progress);
   return solver;
 }
@@ -13,7 +14,8 @@ std::unique_ptr<HierarchicalSolver> solveOneFrame(const SolveSetup& setup, int f
 Solution solveFrameByFrame(const SolveSetup& setup, const Progress& progress,
                            const SolutionObserver& observer) {
   const auto start = Clock::now();
-  Solution solution = emptySolution("static", setup.placement(), setup.settings());
+  Solution solution = emptySolution("static", setup.placement(),
+                                    withDefaultEps(setup.settings(), kFrameByFrameEps));
   const int frames = setup.frames();
   for (int k = 0; k < frames; ++k) {
     const auto solver = solveOneFrame(setup, k, [&](const ProgressReport& inFrame) {

@@ -1,5 +1,6 @@
-// strad bench SCENE [--report FILE] [settings]: both modes on the same scene and settings, one
-// report with both solutions and their comparison (SPEC sections 2 and 3).
+// strad bench SCENE [--report FILE] [settings]: both modes on the same scene, each at its
+// default eps unless --eps gives one for both, one report with both solutions and their
+// comparison (SPEC sections 2 and 3).
 
 #include "baseline/frame_by_frame.h"
 #include "cli/commands.h"
@@ -23,22 +24,16 @@ nlohmann::json benchBothModes(const Scene& scene, const SolverSettings& settings
   const EvaluationGrid grid(scene, kGridPointsPerSide);
   const SolveSetup setup(scene, settings);
   std::vector<std::vector<Rgb>> staticGrid, spacetimeGrid;
-  const auto sampleInto = [&grid](std::vector<std::vector<Rgb>>& samples) -> SolutionObserver {
-    return [&grid, &samples](const HierarchicalSolver& solver, FrameWindow window) {
-      for (int k = window.begin; k < window.end; ++k)
-        samples.push_back(grid.sample(solver.hierarchy(), k));
-    };
-  };
   Solution staticSolution, spacetimeSolution;
   {
     ProgressBar bar;
-    staticSolution = solveFrameByFrame(setup, bar.callback(), sampleInto(staticGrid));
+    staticSolution = solveFrameByFrame(setup, bar.callback(), grid.sampler(&staticGrid));
   }
   recordPeakRss(staticSolution);
   warnIfNotConverged(staticSolution, context.scenePath);
   {
     ProgressBar bar;
-    spacetimeSolution = solveSpaceTime(setup, bar.callback(), sampleInto(spacetimeGrid));
+    spacetimeSolution = solveSpaceTime(setup, bar.callback(), grid.sampler(&spacetimeGrid));
   }
   recordPeakRss(spacetimeSolution);
   warnIfNotConverged(spacetimeSolution, context.scenePath);
@@ -54,9 +49,11 @@ int runBenchCommand(const Arguments& arguments) {
   SolverSettings settings;
   CommandLine commandLine(
       "bench SCENE [--report FILE] [options]",
-      "Solves SCENE in both modes (static and spacetime) with the same settings and writes one\n"
-      "strad-report/1 report holding both solutions and their comparison: speedup, memory\n"
-      "ratio and the relative RMS radiosity difference per frame.");
+      "Solves SCENE in both modes (static and spacetime) and writes one strad-report/1 report\n"
+      "holding both solutions and their comparison: speedup, memory ratio and the relative RMS\n"
+      "radiosity difference per frame. Each mode runs at its own default eps unless --eps\n"
+      "gives one for both (comparison.same_settings says which); every other setting is\n"
+      "shared.");
   commandLine.addPositional("SCENE", "the scene file (strad-scene/1 JSON)", &scenePath);
   addReportOption(commandLine, &destination);
   addSolverOptions(commandLine, &settings);

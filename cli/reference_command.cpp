@@ -64,7 +64,7 @@ GridFrames solveReferenceFrames(const Scene& scene, const SolverSettings& settin
 }
 
 SolverSettings coarsened(SolverSettings settings, double factor) {
-  settings.eps *= factor;
+  settings.eps = *settings.eps * factor;
   // Either form of the smallest area (the other is derived from it).
   settings.minArea *= factor;
   settings.minAreaFraction *= factor;

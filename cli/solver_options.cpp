@@ -30,9 +30,15 @@ void addSolverOptions(CommandLine& commandLine, SolverSettings* settings) {
   addConvergenceOptions(commandLine, settings);
 }
 
+std::string epsDefaultHelp() {
+  return "frame by frame " + formatNumber(kFrameByFrameEps) + ", space-time " +
+         formatNumber(kSpaceTimeEps) + " where something moves";
+}
+
 void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
+  const std::string defaultEps = settings->eps ? formatNumber(*settings->eps) : epsDefaultHelp();
   commandLine.addOption(
-      "--eps", "X", epsHelp() + " (>= 0; default " + formatNumber(settings->eps) + ")",
+      "--eps", "X", epsHelp() + " (>= 0; default " + defaultEps + ")",
       [settings](const std::string& v) { settings->eps = parseNonNegativeNumber("--eps", v); });
   // Either form of the smallest area, not both.
   const auto areaFlag = std::make_shared<std::string>();

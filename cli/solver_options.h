@@ -22,6 +22,8 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings);
 
 // The help texts of the refinement flags, for `strad sweep`'s lists of them.
 std::string epsHelp();
+// Each mode's default eps, for --help.
+std::string epsDefaultHelp();
 std::string oracleNames();  // "bf, bf-uniform"
 
 // Adds --mode static|spacetime.

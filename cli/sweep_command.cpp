@@ -27,10 +27,14 @@ struct SweepPlan {
 std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan& plan,
                                             const LoadedReference& reference) {
   const SolverSettings defaults;
+  // Without --eps, each mode at its own default.
+  const std::vector<std::optional<double>> epsList =
+      plan.eps ? std::vector<std::optional<double>>(plan.eps->begin(), plan.eps->end())
+               : std::vector<std::optional<double>>{std::nullopt};
   std::vector<SweepRun> runs;
   for (const std::string& mode :
        plan.modes.value_or(std::vector<std::string>{"static", "spacetime"}))
-    for (double eps : plan.eps.value_or(std::vector<double>{defaults.eps}))
+    for (const std::optional<double>& eps : epsList)
       for (double minArea : plan.minAreas.value_or(std::vector<double>{defaults.minArea}))
         for (const std::string& oracle :
              plan.oracles.value_or(std::vector<std::string>{defaults.oracle})) {
@@ -95,8 +99,7 @@ int runSweepCommand(const Arguments& arguments) {
                         });
   commandLine.addOption(
       "--eps", "LIST",
-      epsHelp() + "; the values to sweep, each >= 0 (default " +
-          formatNumber(SolverSettings{}.eps) + ")",
+      epsHelp() + "; the values to sweep, each >= 0 (default " + epsDefaultHelp() + ")",
       [&](const std::string& v) { plan.eps = parseList("--eps", v, parseNonNegativeNumber); });
   commandLine.addOption("--min-area", "LIST",
                         "smallest element areas to sweep, m^2, each > 0 (default: the default "

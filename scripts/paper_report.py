@@ -520,10 +520,30 @@ def section_oracles(sweeps, figures):
     return out
 
 
+def same_settings(benches):
+    """Whether every bench ran both modes at one eps, as the paper did, rather than each at its
+    own default (comparison.same_settings)."""
+    return all(r["comparison"]["same_settings"] for _, r in benches)
+
+
+def settings_note(benches):
+    """What the bench speedups compare."""
+    if same_settings(benches):
+        eps = sorted({r["static"]["settings"]["eps"] for _, r in benches})
+        return ("**These are same-settings speedups**: both modes at eps %s and the default min "
+                "area, whose errors differ (section 1 compares them at equal error). " %
+                " and ".join("%g" % e for e in eps))
+    return ("**These speedups are at each mode's default eps** (frame by frame %s, space-time "
+            "%s), not at equal error (section 1). " % tuple(
+                ", ".join(sorted({"%g" % r[m]["settings"]["eps"] for _, r in benches}))
+                for m in ("static", "spacetime")))
+
+
 def section_results(benches):
-    out = ["\n## 3. Both modes, same settings (the paper's section 4 results)\n\n"]
     if not benches:
-        return out + ["No bench report found.\n"]
+        return ["\n## 3. Both modes (the paper's section 4 results)\n\nNo bench report found.\n"]
+    out = ["\n## 3. Both modes, %s (the paper's section 4 results)\n\n" % (
+        "same settings" if same_settings(benches) else "each at its defaults")]
     rows = []
     for scene, r in benches:
         p, s, t, c = PAPER[scene], r["static"], r["spacetime"], r["comparison"]
@@ -540,9 +560,7 @@ def section_results(benches):
                 percent(c["error"]["mean_rel_rms"]), percent(c["error"]["max_rel_rms"]))])
     out.append(table(["scene", "", "frame by frame", "space-time", "speedup", "memory, f-b-f",
                       "memory, s-t", "memory ratio", "difference per frame"], rows))
-    out.append(
-        "**These are same-settings speedups**: both modes at the default eps and min area, whose "
-        "errors differ (section 1 compares them at equal error). "
+    out.append(settings_note(benches) +
         "Time is the whole solve of the 75 frames, in one process for both modes (`strad bench`, "
         "frame by frame first); memory is the peak resident set size (VmHWM) when each mode "
         "ends: the frame-by-frame solution holds one frame at a time, as the paper's does. "

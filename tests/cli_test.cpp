@@ -261,6 +261,33 @@ TEST_CASE("strad solve --mode static writes a complete report that compares equa
   CHECK(json::parse(toStdout.out)["format"] == "strad-report/1");
 }
 
+TEST_CASE("strad bench runs each mode at its own default eps unless --eps gives one for both",
+          "[cli]") {
+  TempDir dir;
+  const fs::path reportPath = dir / "bench.json";
+  const auto bench = [&](const std::string& scene, const std::string& flags) {
+    const Run run = runStrad("bench '" + scene + "' --threads 1 --min-area 0.01 " + flags +
+                                 " --report '" + reportPath.string() + "'",
+                             dir);
+    INFO("stderr: " << run.err);
+    REQUIRE(run.exitCode == 0);
+    return strad::JsonDocument(reportPath, strad::kReportFormat).json();
+  };
+  const std::string moving = strad::test::sceneFile("analytic/blocker-passing.json");
+  const json defaults = bench(moving, "");
+  CHECK(defaults["static"]["settings"]["eps"] == strad::kFrameByFrameEps);
+  CHECK(defaults["spacetime"]["settings"]["eps"] == strad::kSpaceTimeEps);
+  CHECK(defaults["comparison"]["same_settings"] == false);
+  const json given = bench(moving, "--eps 0.01");
+  CHECK(given["static"]["settings"]["eps"] == 0.01);
+  CHECK(given["spacetime"]["settings"]["eps"] == 0.01);
+  CHECK(given["comparison"]["same_settings"] == true);
+  // Where nothing moves, space-time's hierarchy is a frame's: it takes frame by frame's eps.
+  const json still = bench(kParallelSquares, "");
+  CHECK(still["spacetime"]["settings"]["eps"] == strad::kFrameByFrameEps);
+  CHECK(still["comparison"]["same_settings"] == true);
+}
+
 TEST_CASE("a solve stopped at the iteration cap says so in its report and on stderr", "[cli]") {
   TempDir dir;
   const std::string furnace = strad::test::sceneFile("analytic/furnace-0.99.json");

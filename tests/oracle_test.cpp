@@ -64,20 +64,16 @@ TEST_CASE(
   Scene scene = loadScene(test::sceneFile("actor.json"));
   scene.animation.frames = 5;
   const EvaluationGrid grid(scene, 4);
-  const auto sampled = [&](std::vector<std::vector<Rgb>>& samples) -> SolutionObserver {
-    return [&](const HierarchicalSolver& solver, FrameWindow window) {
-      for (int k = window.begin; k < window.end; ++k)
-        samples.push_back(grid.sample(solver.hierarchy(), k));
-    };
-  };
   // One-frame links take no time machinery: frame by frame is the same with either oracle.
+  // Both modes at one eps: the equivalence is at equal settings.
+  SolverSettings settings;
+  settings.eps = kFrameByFrameEps;
   std::vector<std::vector<Rgb>> perFrame;
-  solveFrameByFrame(SolveSetup(scene, SolverSettings{}), {}, sampled(perFrame));
+  solveFrameByFrame(SolveSetup(scene, settings), {}, grid.sampler(&perFrame));
   for (const auto& [oracle, tolerance] : {std::pair{"volumes", 0.04}, std::pair{"bf", 0.05}}) {
-    SolverSettings settings;
     settings.oracle = oracle;
     std::vector<std::vector<Rgb>> spaceTime;
-    solveSpaceTime(SolveSetup(scene, settings), {}, sampled(spaceTime));
+    solveSpaceTime(SolveSetup(scene, settings), {}, grid.sampler(&spaceTime));
     INFO("oracle " << oracle);
     CHECK(grid.relativeRms(perFrame, spaceTime, false).max < tolerance);
   }

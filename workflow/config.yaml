@@ -35,7 +35,8 @@ sweeps:
     blocker-blink: scenes/analytic/blocker-blink.json
   threads: 1            # per solve: two solves side by side on 2 cores time the same work alike
   # Besides these, every sweep reports the error of frame by frame at its defaults (its run at
-  # eps 0.001 and the default min area). ACTOR's and LIGHT's fronts span about 8 to 21 %.
+  # eps 0.001 and the default min area); its default_runs name each mode's run at its defaults
+  # (space-time's at eps 0.0005). ACTOR's and LIGHT's fronts span about 8 to 21 %.
   error_levels: [0.12, 0.15]
   modes:
     static:
@@ -65,4 +66,8 @@ main_job:
   doubling_scenes: [actor, actor-150]
   doubling_runs: 3
   threads: 2            # timed alone: these jobs take every core of a 2-core machine
+  # As the paper compares them: both modes at one eps, frame by frame's default, though
+  # space-time's own default is finer (the sweeps compare them at equal error and report
+  # each mode's default run).
+  eps: 0.001
   energy_thresholds: [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5]

@@ -76,6 +76,13 @@ std::vector<Rgb> EvaluationGrid::sampleSmooth(const Hierarchy& hierarchy, int fr
   return values;
 }
 
+SolutionObserver EvaluationGrid::sampler(std::vector<std::vector<Rgb>>* samples) const {
+  return [this, samples](const HierarchicalSolver& solver, FrameWindow window) {
+    for (int k = window.begin; k < window.end; ++k)
+      samples->push_back(sample(solver.hierarchy(), k));
+  };
+}
+
 RadiosityDifference EvaluationGrid::relativeRms(const std::vector<std::vector<Rgb>>& reference,
                                                 const std::vector<std::vector<Rgb>>& other,
                                                 bool includeEmitters) const {

@@ -7,6 +7,7 @@
 
 #include "solver/analysis/radiosity_difference.h"
 #include "solver/hr/hierarchy.h"
+#include "solver/hr/solve_setup.h"
 
 namespace strad {
 
@@ -36,6 +37,9 @@ class EvaluationGrid {
   // The smooth reconstruction at every grid point (RadiosityLookup::smoothRadiosity, what
   // `strad render --smooth` shows).
   std::vector<Rgb> sampleSmooth(const Hierarchy& hierarchy, int frame) const;
+  // An observer of a solve that appends sample() of every frame it answers to *samples, in
+  // frame order: what relativeRms compares. The grid and *samples must outlive the solve.
+  SolutionObserver sampler(std::vector<std::vector<Rgb>>* samples) const;
 
   // Per frame, sqrt(sum w |B - R|^2 / sum w |R|^2) over the grid points (|.| the RGB norm),
   // with its mean and maximum over frames; 0 when both are black. Emitters, whose radiosity

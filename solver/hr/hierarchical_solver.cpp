@@ -35,7 +35,7 @@ HierarchicalSolver::HierarchicalSolver(const Placement& placement, const Oracle&
                                        const SolverSettings& settings, FrameWindow window)
     : placement_(&placement),
       oracle_(&oracle),
-      settings_(resolvedFor(settings, placement.scene())),
+      settings_(withDefaultEps(resolvedFor(settings, placement.scene()), kFrameByFrameEps)),
       hierarchy_(placement, window) {
   const Scene& scene = placement.scene();
   double maxEmission = 0;
@@ -54,7 +54,7 @@ double HierarchicalSolver::thresholdFor(double brightest) const {
   // Relative to the brightest element, so that eps means the same at any exitance; an error
   // in a gathered radiosity is amplified by about 1 / (1 - rho) through the bounces that
   // follow, so the threshold shrinks with the scene's largest reflectance.
-  return settings_.eps * brightest * (1 - maxReflectance_);
+  return *settings_.eps * brightest * (1 - maxReflectance_);
 }
 
 Link HierarchicalSolver::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const {

@@ -1,5 +1,6 @@
 #include "solver/hr/settings.h"
 
+#include "solver/scene/placement.h"
 #include "solver/scene/scene.h"
 
 namespace strad {
@@ -18,6 +19,15 @@ SolverSettings resolvedFor(const SolverSettings& settings, const Scene& scene) {
   else
     resolved.minArea = settings.minAreaFraction * total;
   return resolved;
+}
+
+SolverSettings withDefaultEps(SolverSettings settings, double fallback) {
+  if (!settings.eps) settings.eps = fallback;
+  return settings;
+}
+
+double spaceTimeDefaultEps(const Placement& placement) {
+  return placement.hasRelativeMotion() ? kSpaceTimeEps : kFrameByFrameEps;
 }
 
 }  // namespace strad

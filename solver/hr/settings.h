@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <type_traits>
 
@@ -15,14 +16,22 @@ inline constexpr int kMaxRaysPerLink = kSobolPoints;
 // The largest Gauss-Legendre rule form_factor.cpp holds.
 inline constexpr int kMaxQuadratureOrder = 16;
 
+// Each mode's default eps, chosen by the sweeps at equal error (docs/oracles.md, "Each mode's
+// default eps"). Frame by frame's gives ACTOR and LIGHT frames of the size of SPLASH-2's
+// reference HR problem (about 15,000 elements and 170,000 links). Space-time's, for a scene
+// where something moves, is the largest swept eps at which space-time is no farther from the
+// reference than frame by frame at its default, on every swept scene: its links and leaves
+// answer many frames with one value, so the same eps leaves it farther.
+inline constexpr double kFrameByFrameEps = 0.001;
+inline constexpr double kSpaceTimeEps = 0.0005;
+
 struct SolverSettings {
   // A link is refined when the error it makes in its receiver's radiosity exceeds eps times
   // the brightest face's radiosity (the largest channel of a face's mean over the window; the
   // largest emission before the first gather) times (1 - the largest reflectance): errors are
-  // amplified by about 1 / (1 - rho) through later bounces. The defaults give ACTOR and LIGHT
-  // frames of the size of SPLASH-2's reference HR problem (about 15,000 elements and 170,000
-  // links).
-  double eps = 0.001;
+  // amplified by about 1 / (1 - rho) through later bounces. Unset, each mode's driver takes its
+  // default (withDefaultEps); a solver given none takes frame by frame's.
+  std::optional<double> eps;
   // No element smaller than minArea (m^2) is made. 0 derives it from the scene:
   // minAreaFraction of the scene's total area, so that the same scene at any scale refines
   // alike (the default: 0.004 m^2 on ACTOR, about SPLASH-2's problem size a frame).
@@ -45,10 +54,19 @@ struct SolverSettings {
 };
 
 struct Scene;
+class Placement;
 
 // The settings with minArea and minAreaFraction both set for `scene`: the one given, the other
 // derived from the scene's total area.
 SolverSettings resolvedFor(const SolverSettings& settings, const Scene& scene);
+
+// The settings with eps set: the one given, else `fallback` (a mode's default).
+SolverSettings withDefaultEps(SolverSettings settings, double fallback);
+
+// Space-time's default eps for a scene: kSpaceTimeEps where something moves relative to
+// something else. With no relative motion nothing splits in time, the hierarchy is a frame's
+// and so is its error at any eps: it takes frame by frame's, and costs what a frame costs.
+double spaceTimeDefaultEps(const Placement& placement);
 
 // Calls visit(key, s.member...) for each member of one or more SolverSettings, by its report
 // key (SPEC section 3).

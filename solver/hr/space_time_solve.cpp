@@ -7,7 +7,9 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
                         const SolutionObserver& observer) {
   const auto start = Clock::now();
   const FrameWindow all{0, setup.frames()};
-  HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(), all);
+  const SolverSettings settings =
+      withDefaultEps(setup.settings(), spaceTimeDefaultEps(setup.placement()));
+  HierarchicalSolver solver(setup.placement(), setup.oracle(), settings, all);
   solver.solve([&](const ProgressReport& inWindow) {
     if (!progress) return;
     ProgressReport report = inWindow;
@@ -17,7 +19,7 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
     progress(report);
   });
 
-  Solution solution = emptySolution("spacetime", setup.placement(), setup.settings());
+  Solution solution = emptySolution("spacetime", setup.placement(), settings);
   solution.timing = solver.timing();
   solution.counts = solver.counts();
   solution.hierarchyBytes = solver.peakBytes();

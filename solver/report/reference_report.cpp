@@ -57,7 +57,7 @@ nlohmann::json selfErrorToJson(const Reference& r) {
       {"smooth_error", r.smoothSelfError},
       {"coarsest_settings", r.coarsestSettings},
       {"coarsest_error", r.coarsestError}};
-  const double factor = r.coarserSettings.eps / r.settings.eps;
+  const double factor = *r.coarserSettings.eps / *r.settings.eps;
   if (const auto estimate = estimateFromConvergence(r.selfError.max, r.coarsestError.max, factor))
     self["convergence"] = {{"order", estimate->order}, {"estimated_max_rel_rms", estimate->error}};
   return self;

@@ -91,6 +91,8 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
       {"spacetime", solutionToJson(spacetimeSolution, scene)},
       {"comparison",
        {{"speedup", ratioOrZero(staticSolution.timing.total_s, spacetimeSolution.timing.total_s)},
+        // The two modes' settings differ only where a mode has its own default (eps).
+        {"same_settings", staticSolution.settings.eps == spacetimeSolution.settings.eps},
         {"memory_ratio",
          ratioOrZero(double(spacetimeSolution.peakRssBytes), double(staticSolution.peakRssBytes))},
         {"hierarchy_ratio", ratioOrZero(double(spacetimeSolution.hierarchyBytes),

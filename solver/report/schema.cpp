@@ -4,15 +4,27 @@ namespace strad {
 
 namespace {
 
+template <typename V>
+nlohmann::json valueToJson(const V& value) {
+  return value;
+}
+// A solution's settings are those it ran with: its driver set eps (withDefaultEps).
+nlohmann::json valueToJson(const std::optional<double>& value) {
+  return value.value();
+}
+
 struct Writer {
   nlohmann::json& j;
   template <typename V>
   void operator()(const char* key, const V& value) const {
-    j[key] = value;
+    j[key] = valueToJson(value);
   }
 };
 
 void read(const JsonCursor& c, double& x) {
+  x = c.number();
+}
+void read(const JsonCursor& c, std::optional<double>& x) {
   x = c.number();
 }
 void read(const JsonCursor& c, int& x) {
@@ -90,7 +102,7 @@ SolverSettings readSettings(const JsonCursor& c) {
   const auto require = [&c](const char* key, bool inRange, const std::string& range) {
     if (!inRange) c[key].fail("must be " + range + ", found " + c[key].value().dump());
   };
-  require("eps", settings.eps >= 0, ">= 0");
+  require("eps", *settings.eps >= 0, ">= 0");
   require("min_area", settings.minArea > 0, "> 0");
   require("threads", settings.threads >= 0, ">= 0");
   require("tolerance", settings.tolerance > 0, "> 0");
@@ -161,7 +173,7 @@ std::vector<NamedValue> namedValues(const Counts& counts) {
 std::vector<std::pair<std::string, nlohmann::json>> namedSettings(const SolverSettings& settings) {
   std::vector<std::pair<std::string, nlohmann::json>> out;
   forEachField(
-      [&out](const char* key, const auto& value) { out.emplace_back(key, nlohmann::json(value)); },
+      [&out](const char* key, const auto& value) { out.emplace_back(key, valueToJson(value)); },
       settings);
   return out;
 }

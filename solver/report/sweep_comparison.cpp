@@ -11,8 +11,8 @@ namespace {
 
 std::string runLabel(const SweepRun& run) {
   const SolverSettings& s = run.solution.settings;
-  return run.solution.mode + " eps " + formatNumber(s.eps) + " area " + formatNumber(s.minArea) +
-         " " + s.oracle;
+  return run.solution.mode + " eps " + formatNumber(s.eps.value()) + " area " +
+         formatNumber(s.minArea) + " " + s.oracle;
 }
 
 std::string levelLabel(const SweepLevel& level) {

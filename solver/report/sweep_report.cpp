@@ -4,6 +4,7 @@
 #include <set>
 
 #include "solver/report/schema.h"
+#include "solver/scene/placement.h"
 
 namespace strad {
 
@@ -55,10 +56,12 @@ json frontsToJson(const std::vector<SweepRun>& runs) {
   return fronts;
 }
 
-// The run of `mode` at the default settings, as a solve of `scene` resolves them.
+// The run of `mode` at its default settings, as a solve of `scene` resolves them.
 std::optional<size_t> defaultRun(const std::vector<SweepRun>& runs, const std::string& mode,
                                  const Scene& scene) {
-  const std::string defaults = resultSettingsKey(resolvedFor(SolverSettings{}, scene));
+  const double eps = mode == "spacetime" ? spaceTimeDefaultEps(Placement(scene)) : kFrameByFrameEps;
+  const std::string defaults =
+      resultSettingsKey(withDefaultEps(resolvedFor(SolverSettings{}, scene), eps));
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].solution.mode == mode && resultSettingsKey(runs[i].solution.settings) == defaults)
       return i;

@@ -1,6 +1,7 @@
 #include "solver/scene/placement.h"
 
 #include <algorithm>
+#include <functional>
 
 namespace strad {
 
@@ -34,6 +35,10 @@ uint64_t Placement::estimatedBytes(const Scene& scene) {
   uint64_t moving = 0;
   for (const Object& object : scene.objects) moving += !object.motion.isStatic();
   return moving * uint64_t(scene.animation.frames) * sizeof(Pose);
+}
+
+bool Placement::hasRelativeMotion() const {
+  return std::adjacent_find(groups_.begin(), groups_.end(), std::not_equal_to<>()) != groups_.end();
 }
 
 Vec3 Placement::centre() const {

@@ -33,6 +33,9 @@ class Placement {
   bool moveTogether(uint32_t faceA, uint32_t faceB) const {
     return faceMotionGroup(faceA) == faceMotionGroup(faceB);
   }
+  // True when some two objects are in different motion groups: only then does any form factor
+  // or visibility change over the animation.
+  bool hasRelativeMotion() const;
 
  private:
   const Scene* scene_;
