@@ -72,3 +72,29 @@ TEST_CASE("the equal-error speedup of two power laws is their ratio", "[pareto]"
   CHECK_FALSE(out.candidateSeconds);
   CHECK_FALSE(out.speedup());
 }
+
+TEST_CASE("a front wholly below an error bounds its time there by its fastest run", "[pareto]") {
+  // Baseline t = 8 e^-1, candidate t = 1 e^-1: the true ratio is 8 at every error.
+  const auto baseline = paretoFront(powerLaw(8, 1, {0.2, 0.05, 0.02}));
+  const auto candidate = paretoFront(powerLaw(1, 1, {0.1, 0.04}));
+  // At 0.15 every candidate run is better: it needs at most its fastest run's 10 s.
+  const EqualErrorSpeedup below = equalErrorSpeedup(baseline, candidate, 0.15);
+  CHECK_FALSE(below.speedup());
+  REQUIRE(below.candidateAtMost);
+  CHECK(*below.candidateAtMost == Approx(10));
+  REQUIRE(below.speedupAtLeast());
+  CHECK(*below.speedupAtLeast() == Approx(8 / 0.15 / 10));
+  CHECK(*below.speedupAtLeast() <= 8);
+  // At 0.25 every baseline run is better: the ratio is at most its fastest run's 40 s against
+  // the 4 s of a candidate that reaches 0.25.
+  const auto wider = paretoFront(powerLaw(1, 1, {0.3, 0.1, 0.04}));
+  const EqualErrorSpeedup above = equalErrorSpeedup(baseline, wider, 0.25);
+  CHECK(above.baselineAtMost == Approx(40));
+  CHECK_FALSE(above.speedupAtLeast());
+  REQUIRE(above.speedupAtMost());
+  CHECK(*above.speedupAtMost() == Approx(10));
+  CHECK(*above.speedupAtMost() >= 8);
+  // A front worse than the error everywhere bounds nothing.
+  CHECK_FALSE(equalErrorSpeedup(baseline, candidate, 0.03).candidateAtMost);
+  CHECK_FALSE(secondsAtMost({}, 0.1));
+}

@@ -92,8 +92,8 @@ TEST_CASE("a sweep reads back as written, with its fronts and levels", "[referen
       run("static", 0.002, 10, 0.2),        run("spacetime", 0.001, 5, 0.1),
       run("spacetime", 0.0005, 12.5, 0.04), run("spacetime", 0.0002, 13, 0.3)};
   const auto path = dir / "sweep.json";
-  writeReport(makeSweepReport(runs, referenceSummaryToJson(reference, "ref.json"), {0.05, 0.07},
-                              scene, test::sampleContext()),
+  writeReport(makeSweepReport(runs, referenceSummaryToJson(reference, "ref.json"),
+                              {0.05, 0.07, 0.15}, scene, test::sampleContext()),
               path.string());
   const JsonDocument document(path, kSweepFormat);
   const SweepReport read = readSweepReport(document);
@@ -108,15 +108,24 @@ TEST_CASE("a sweep reads back as written, with its fronts and levels", "[referen
     CHECK(read.runs[i].accuracy.error.perFrame == runs[i].accuracy.error.perFrame);
     CHECK(read.runs[i].accuracy.flicker == runs[i].accuracy.flicker);
   }
-  REQUIRE(read.levels.size() == 3);
+  REQUIRE(read.levels.size() == 4);
   CHECK(read.levels[0].level == "static default");
   CHECK(read.levels[0].speedup.error == 0.1);
   CHECK(*read.levels[0].speedup.speedup() == Approx(4));
   CHECK(*read.levels[1].speedup.speedup() == Approx(4));
   CHECK(*read.levels[2].speedup.baselineSeconds == Approx(2 / 0.07));
+  CHECK(read.levels[3].speedup.candidateAtMost == 5);
   const nlohmann::json& json = document.json();
   CHECK(json["default_runs"]["static"] == 0);
+  // blocker-passing moves: space-time's default eps is its own.
+  CHECK(json["default_runs"]["spacetime"] == 4);
   CHECK(json["fronts"][1]["runs"] == nlohmann::json::array({3, 4}));
+  // At 15 % every space-time run is better: its time there is at most its fastest run's 5 s,
+  // so the speedup is at least (2 / 0.15) / 5 (the true one, 4x, is above).
+  const nlohmann::json& bounded = json["equal_error_speedup"][3];
+  CHECK(bounded["unreached"] == nlohmann::json::array({"spacetime"}));
+  CHECK(bounded["spacetime_at_most_s"] == 5);
+  CHECK(bounded["speedup_at_least"].get<double>() == Approx(2 / 0.15 / 5));
 }
 
 TEST_CASE("each space-time oracle's equal-error speedup is read off its own front",

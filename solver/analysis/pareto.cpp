@@ -32,14 +32,36 @@ std::optional<double> secondsToReach(const std::vector<TradePoint>& front, doubl
   return std::nullopt;
 }
 
+std::optional<double> secondsAtMost(const std::vector<TradePoint>& front, double error) {
+  if (front.empty() || !(front.front().error < error)) return std::nullopt;
+  return front.front().seconds;
+}
+
+namespace {
+
+std::optional<double> ratio(const std::optional<double>& a, const std::optional<double>& b) {
+  if (!a || !b || !(*b > 0)) return std::nullopt;
+  return *a / *b;
+}
+
+}  // namespace
+
 std::optional<double> EqualErrorSpeedup::speedup() const {
-  if (!baselineSeconds || !candidateSeconds || !(*candidateSeconds > 0)) return std::nullopt;
-  return *baselineSeconds / *candidateSeconds;
+  return ratio(baselineSeconds, candidateSeconds);
+}
+
+std::optional<double> EqualErrorSpeedup::speedupAtLeast() const {
+  return ratio(baselineSeconds, candidateAtMost);
+}
+
+std::optional<double> EqualErrorSpeedup::speedupAtMost() const {
+  return ratio(baselineAtMost, candidateSeconds);
 }
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
                                     const std::vector<TradePoint>& candidateFront, double error) {
-  return {error, secondsToReach(baselineFront, error), secondsToReach(candidateFront, error)};
+  return {error, secondsToReach(baselineFront, error), secondsToReach(candidateFront, error),
+          secondsAtMost(baselineFront, error), secondsAtMost(candidateFront, error)};
 }
 
 }  // namespace strad

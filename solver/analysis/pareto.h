@@ -28,12 +28,23 @@ std::vector<TradePoint> paretoFront(std::vector<TradePoint> points);
 // own time.
 std::optional<double> secondsToReach(const std::vector<TradePoint>& front, double error);
 
-// Two modes' times to reach one error, and their ratio, where both fronts bracket it.
+// Where every run of `front` is better than `error`: its fastest run's time, a bound on the time
+// the front needs to reach `error` (a coarser run would be faster, by how much is unmeasured).
+// Nothing otherwise.
+std::optional<double> secondsAtMost(const std::vector<TradePoint>& front, double error);
+
+// Two modes' times to reach one error, and their ratio, where both fronts bracket it; where a
+// front lies wholly below the error, the bound on its time instead, and on the ratio.
 struct EqualErrorSpeedup {
   double error = 0;
   std::optional<double> baselineSeconds, candidateSeconds;
+  std::optional<double> baselineAtMost, candidateAtMost;  // secondsAtMost
   // baseline / candidate, when both are known.
   std::optional<double> speedup() const;
+  // baseline / candidate's bound, when the one is known and the other bounded.
+  std::optional<double> speedupAtLeast() const;
+  // baseline's bound / candidate, likewise.
+  std::optional<double> speedupAtMost() const;
 };
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,

@@ -83,6 +83,11 @@ json levelToJson(const SweepLevel& l) {
     unreached.push_back("spacetime");
   if (const auto speedup = l.speedup.speedup()) entry["speedup"] = *speedup;
   if (!unreached.empty()) entry["unreached"] = std::move(unreached);
+  // A front wholly below the error reaches it at no more than its fastest run's time.
+  if (l.speedup.baselineAtMost) entry["static_at_most_s"] = *l.speedup.baselineAtMost;
+  if (l.speedup.candidateAtMost) entry["spacetime_at_most_s"] = *l.speedup.candidateAtMost;
+  if (const auto bound = l.speedup.speedupAtLeast()) entry["speedup_at_least"] = *bound;
+  if (const auto bound = l.speedup.speedupAtMost()) entry["speedup_at_most"] = *bound;
   return entry;
 }
 
@@ -207,7 +212,10 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
             {"equal_error_speedup",
              "time each mode's front needs to reach the error, interpolated log-log between "
              "the runs that bracket it, and static_s / spacetime_s; a front that does not "
-             "bracket the error is listed in unreached"},
+             "bracket the error is listed in unreached; one whose every run is below the "
+             "error reaches it at no more than its fastest run's time (static_at_most_s, "
+             "spacetime_at_most_s), which bounds the speedup (speedup_at_least, "
+             "speedup_at_most)"},
             {"equal_error_speedup_by_oracle",
              "the same with each space-time oracle's own front, when the sweep ran several"}}},
           {"run", runToJson(context.run)}};
@@ -228,6 +236,8 @@ SweepReport readSweepReport(const JsonDocument& document) {
     level.speedup.error = readNonNegative(entry["error"]);
     level.speedup.baselineSeconds = readOptional(entry, "static_s");
     level.speedup.candidateSeconds = readOptional(entry, "spacetime_s");
+    level.speedup.baselineAtMost = readOptional(entry, "static_at_most_s");
+    level.speedup.candidateAtMost = readOptional(entry, "spacetime_at_most_s");
     sweep.levels.push_back(std::move(level));
   }
   return sweep;
