@@ -331,36 +331,15 @@ def load_reference(sweep):
     return load(sweep["reference"]["file"])
 
 
-def oracle_front(sweep, oracle):
-    """The run indices of one space-time oracle's own front."""
-    return next((f["runs"] for f in sweep["fronts"]
-                 if f["mode"] == "spacetime" and f["oracles"] == [oracle]), [])
-
-
-def time_bound(sweep, front, level):
-    """When every run of a front is at or below `level` (so no two bracket it), the time the
-    front needs to reach it is at most its fastest run's: that time, else None."""
-    runs = [sweep["runs"][i] for i in front]
-    if not runs or any(r["error"]["max_rel_rms"] > level for r in runs):
-        return None
-    return min(r["timing"]["total_s"] for r in runs)
-
-
-def speedup_cell(sweep, entry, oracle=None):
-    """An equal-error speedup, or a bound on it where a front lies wholly below the level."""
+def speedup_cell(entry):
+    """An equal-error speedup, or the sweep's bound on it where a front lies wholly below the
+    level (speedup_at_least, speedup_at_most)."""
     if "speedup" in entry:
         return "**%.2fx**" % entry["speedup"]
-    level = entry["error"]
-    static = entry.get("static_s")
-    spacetime = entry.get("spacetime_s")
-    spacetime_front = (pooled_front(sweep, "spacetime") if oracle is None
-                       else oracle_front(sweep, oracle))
-    static_bound = time_bound(sweep, pooled_front(sweep, "static"), level)
-    spacetime_bound = time_bound(sweep, spacetime_front, level)
-    if static is not None and spacetime is None and spacetime_bound is not None:
-        return "at least %.1fx" % (static / spacetime_bound)
-    if spacetime is not None and static is None and static_bound is not None:
-        return "at most %.1fx" % (static_bound / spacetime)
+    if "speedup_at_least" in entry:
+        return "at least %.1fx" % entry["speedup_at_least"]
+    if "speedup_at_most" in entry:
+        return "at most %.1fx" % entry["speedup_at_most"]
     return "n/a"
 
 
@@ -389,7 +368,7 @@ def section_trade(sweeps, figures):
                          seconds(entry["static_s"]) if "static_s" in entry else "not reached",
                          seconds(entry["spacetime_s"]) if "spacetime_s" in entry
                          else "not reached",
-                         speedup_cell(sweep, entry),
+                         speedup_cell(entry),
                          "%.2fx" % PAPER[scene]["speedup"]])
     out.append("### Equal-error speedups\n\n")
     out.append(table(["scene", "error", "frame by frame", "space-time", "speedup",
@@ -487,7 +466,7 @@ def section_oracles(sweeps, figures):
         for oracle, entries in sorted(sweep["equal_error_speedup_by_oracle"].items()):
             cells = []
             for entry in entries:
-                cells.append("%s at %s" % (speedup_cell(sweep, entry, oracle).strip("*"),
+                cells.append("%s at %s" % (speedup_cell(entry).strip("*"),
                                            percent(entry["error"])))
             rows.append([scene, oracle] + ["; ".join(cells)])
     out.append("### Equal-error speedup over frame by frame, per oracle\n\n")
