@@ -336,11 +336,15 @@ def speedup_cell(entry):
     level (speedup_at_least, speedup_at_most)."""
     if "speedup" in entry:
         return "**%.2fx**" % entry["speedup"]
-    if "speedup_at_least" in entry:
-        return "at least %.1fx" % entry["speedup_at_least"]
-    if "speedup_at_most" in entry:
-        return "at most %.1fx" % entry["speedup_at_most"]
+    for key, words in (("speedup_at_least", "at least"), ("speedup_at_most", "at most")):
+        if key in entry:
+            return "%s %s" % (words, ratio_text(entry[key]))
     return "n/a"
+
+
+def ratio_text(x):
+    """A ratio to two significant figures under 1 (0.048x), one decimal above."""
+    return "%.2gx" % x if x < 1 else "%.1fx" % x
 
 
 def section_trade(sweeps, figures):
