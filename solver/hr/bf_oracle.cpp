@@ -98,9 +98,8 @@ double BfOracle::visibleFraction(const Pair& pair, const Polygon& receiver, cons
   return double(visible) / valid;
 }
 
-BfOracle::FrameEstimate BfOracle::estimateAtFrame(const Pair& pair, const Polygon& receiver,
-                                                  const Polygon& sender, int frame,
-                                                  OracleWork& work) const {
+BfOracle::Unoccluded BfOracle::unoccludedOf(const Polygon& receiver, const Polygon& sender,
+                                            OracleWork& work) const {
   const uint64_t start = ticks();
   // Well apart (relative to their sizes) the integrand is smooth enough for a rule of one
   // order less. Close up, the rule runs over the smaller polygon: a fixed rule over a large
@@ -108,17 +107,24 @@ BfOracle::FrameEstimate BfOracle::estimateAtFrame(const Pair& pair, const Polygo
   // spread over the receiver is sampled apart.
   const int order =
       wellSeparated(receiver, sender) ? std::max(1, quadratureOrder_ - 1) : quadratureOrder_;
-  double unoccluded, spread;
+  Unoccluded u;
   if (sender.area() < receiver.area()) {
-    unoccluded = adaptivePolygonToPolygonFormFactor(receiver, sender, order, 0);
-    spread = pointFormFactorSpread(receiver, sender);
+    u.formFactor = adaptivePolygonToPolygonFormFactor(receiver, sender, order, 0);
+    u.spread = pointFormFactorSpread(receiver, sender);
   } else {
     const ReceiverIntegral integral = integrateOverReceiver(receiver, sender, order);
-    unoccluded = integral.formFactor;
-    spread = integral.spread;
+    u.formFactor = integral.formFactor;
+    u.spread = integral.spread;
   }
   work.formFactorTicks += ticks() - start;
   work.formFactors += 1;
+  return u;
+}
+
+BfOracle::FrameEstimate BfOracle::estimateAtFrame(const Pair& pair, const Polygon& receiver,
+                                                  const Polygon& sender, const Unoccluded& u,
+                                                  int frame, OracleWork& work) const {
+  const double unoccluded = u.formFactor, spread = u.spread;
   if (unoccluded <= 0 && spread <= 0) return {};
   const double v = visibleFraction(pair, receiver, sender, frame, work);
   // A partly visible link may hide a shadow boundary: its uncertainty is greatest at v = 1/2.
@@ -214,18 +220,22 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   LinkEstimate total;
   double lo = 1, hi = 0, sum = 0, unoccluded = 0;
   int samples = 0;
-  // Static polygons are placed once, whatever the frames sampled.
+  // Static polygons are placed, and their unoccluded form factor computed, once whatever the
+  // frames sampled.
   Polygon receiverPolygon, senderPolygon;
+  Unoccluded u;
   if (pair.bothStatic) {
     receiverPolygon = pair.receiverAt(begin);
     senderPolygon = pair.senderAt(begin);
+    u = unoccludedOf(receiverPolygon, senderPolygon, work);
   }
   const auto sample = [&](int k, double weight) {
     if (!pair.bothStatic) {
       receiverPolygon = pair.receiverAt(k);
       senderPolygon = pair.senderAt(k);
+      u = unoccludedOf(receiverPolygon, senderPolygon, work);
     }
-    const FrameEstimate e = estimateAtFrame(pair, receiverPolygon, senderPolygon, k, work);
+    const FrameEstimate e = estimateAtFrame(pair, receiverPolygon, senderPolygon, u, k, work);
     sum += weight * e.formFactor;
     total.spaceError = std::max(total.spaceError, e.spaceError);
     lo = std::min(lo, e.formFactor);

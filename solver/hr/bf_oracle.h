@@ -29,12 +29,14 @@ struct BfOptions {
   // mover may enter the link's shaft at some frame, the temporal error is at least the whole
   // unoccluded form factor, so a shadow no sample saw is not missed.
   bool boundVisibility = false;
+  CompetingSplits competing = CompetingSplits::Pushdown;
 };
 
 class BfOracle : public Oracle {
  public:
   BfOracle(const Visibility& visibility, const SolverSettings& settings, BfOptions options = {});
   std::string name() const override { return options_.name; }
+  CompetingSplits competingSplits() const override { return options_.competing; }
   LinkEstimate estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                         OracleWork& work) const override;
 
@@ -44,8 +46,14 @@ class BfOracle : public Oracle {
     double unoccluded = 0;  // the form factor without visibility
   };
   struct Pair;  // the two elements of a link, placed on demand
+  // The form factor without visibility and its spread over the receiver: the same at every
+  // frame for a static pair, so computed once for all its samples.
+  struct Unoccluded {
+    double formFactor = 0, spread = 0;
+  };
+  Unoccluded unoccludedOf(const Polygon& receiver, const Polygon& sender, OracleWork& work) const;
   FrameEstimate estimateAtFrame(const Pair& pair, const Polygon& receiver, const Polygon& sender,
-                                int frame, OracleWork& work) const;
+                                const Unoccluded& unoccluded, int frame, OracleWork& work) const;
   double visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                          int frame, OracleWork& work) const;
   // Calls visit(frame, weight) for each frame of [begin, end) at which to estimate the link,
