@@ -135,16 +135,22 @@ TEST_CASE("energy balance at every frame of a moving scene", "[spacetime]") {
   // Floating clear of the floor: faces a centimetre apart would test the quadrature instead.
   b.object("crate", Motion({from, to})).box(crate, {0, 0.3, 0}, {1, 1.3, 1}, false);
   const Scene scene = b.build();
-  const Solution st = solveSpaceTime(SolveSetup(scene, SolverSettings{}));
-  for (int k = 0; k < st.frames; ++k) {
-    double received = 0, leaving = 0;
-    for (size_t o = 0; o < scene.objects.size(); ++o) {
-      const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
-      const double b = st.objects[o].perFrame[k].x;
-      received += st.objects[o].area * (b - m.emission.x) / m.reflectance.x;
-      leaving += st.objects[o].area * b;
+  // Both policies for competing subdivisions: an overlay's light must land on the partition.
+  for (const char* oracle : {"bf", "bf-overlay"}) {
+    SolverSettings settings;
+    settings.oracle = oracle;
+    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+    if (settings.oracle == "bf-overlay") CHECK(st.counts.overlaySplits > 0);
+    for (int k = 0; k < st.frames; ++k) {
+      double received = 0, leaving = 0;
+      for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
+        const double b = st.objects[o].perFrame[k].x;
+        received += st.objects[o].area * (b - m.emission.x) / m.reflectance.x;
+        leaving += st.objects[o].area * b;
+      }
+      INFO(oracle << " frame " << k);
+      CHECK(received == Approx(leaving).epsilon(0.02));
     }
-    INFO("frame " << k);
-    CHECK(received == Approx(leaving).epsilon(0.02));
   }
 }

@@ -35,8 +35,8 @@ case $what in
     snakemake_in --configfile "$work/config.yaml" -n -F --quiet >"$work/dry-run.txt" 2>&1 ||
       { cat "$work/dry-run.txt"; exit 1; }
     job_counts "$work/dry-run.txt" >"$work/counts.txt"
-    # 4 scenes x (3 static + space-time: 3 eps of bf and bf-uniform, 2 of volumes and bounded)
-    # sweep solves, and 2 of bf-receiver on the 2 small scenes; 2 x 3 doubling runs.
+    # 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and bf-overlay, 2 of volumes
+    # and bounded) sweep solves, and 2 of bf-receiver on the 2 small scenes; 2 x 3 doubling runs.
     expect_counts "$work/counts.txt" "all 1
 bench 2
 direct_only 4
@@ -46,7 +46,7 @@ paper 1
 reference 4
 render 2
 sweep 4
-sweep_run 56"
+sweep_run 68"
     ;;
   sweep)
     # A copy of the binary, to make it newer below.

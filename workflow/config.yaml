@@ -47,7 +47,8 @@ sweeps:
     spacetime:
       eps: [0.001, 0.0005, 0.00025]
       min_area: [default]
-      oracle: [bf, bf-uniform, volumes, bounded, bf-receiver]
+      # bf-overlay is bf with the other policy for competing subdivisions (issue 8.3).
+      oracle: [bf, bf-uniform, bf-overlay, volumes, bounded, bf-receiver]
       # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
       # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at
       # 0.001 takes 11 s; LIGHT, 1 thread: volumes 1137 s at eps 0.001).

@@ -20,16 +20,27 @@ inline constexpr int childCount(Split s) {
   return s == Split::Space ? 4 : s == Split::Time ? 2 : 0;
 }
 
+// The elements of the partition cover each face's surface and life once: their leaves hold the
+// solution. An overlay is a space quadrant of a time-split element (or of an overlay) over
+// that element's whole life, made so that a link wanting a space split of a time-split element
+// need not be pushed down to every time child (the paper's future work 2). Overlays only
+// relay: the light their links gather goes to the elements of the partition they cover, and
+// their radiosity is those elements' mean. They are never split in time.
+
 struct Element {
   uint32_t parent = kNoElement;
   uint32_t firstChild = kNoElement;
   uint16_t frameBegin = 0;  // time range [frameBegin, frameEnd)
   uint16_t frameEnd = 1;
   Split split = Split::None;
-  Rgb radiosity{0.0f};  // B, the solution
-  Rgb gathered{0.0f};   // rho * sum over this element's links of F * B_sender, this iteration
+  uint8_t overlayQuadrant = kInPartition;  // an overlay's quadrant of its parent's domain
+  Rgb radiosity{0.0f};                     // B, the solution
+  Rgb gathered{0.0f};  // rho * sum over this element's links of F * B_sender, this iteration
+
+  static constexpr uint8_t kInPartition = 255;
 
   bool isLeaf() const { return split == Split::None; }
+  bool isOverlay() const { return overlayQuadrant != kInPartition; }
   int frameCount() const { return frameEnd - frameBegin; }
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/hr/overlays.h"
 #include "solver/util/gmres.h"
 #include "solver/util/memory_cap.h"
 #include "solver/util/parallel.h"
@@ -200,7 +201,9 @@ HierarchicalSolver::Refinement HierarchicalSolver::refinementOf(const Link& link
   if (!wantsRefinement(link)) {
     // Not for its own error: when the sender's children differ from its mean, the link moves
     // to them (they are split already).
-    if (senderTooCoarse(link)) return {s, hierarchy_[s].split, false};
+    // An overlay's finer parts in time are its time halves.
+    if (senderTooCoarse(link))
+      return {s, hierarchy_[s].isLeaf() ? Split::Time : hierarchy_[s].split, false};
     return {};
   }
   if (link.errorIsTemporal()) {
@@ -258,11 +261,10 @@ uint64_t HierarchicalSolver::refine() {
     parallelFor(refinedLinks.size(), [&](size_t r) {
       const size_t j = refinedLinks[r];
       const Link& parent = links_[pending_[j]];
-      const uint32_t e = plans_[j].element;
-      const bool receiverSide = e == parent.receiver;
+      const bool receiverSide = plans_[j].element == parent.receiver;
       const Element& other = hierarchy_[receiverSide ? parent.sender : parent.receiver];
       for (uint32_t c = 0; c < childStart[r + 1] - childStart[r]; ++c) {
-        const uint32_t child = hierarchy_[e].firstChild + c;
+        const uint32_t child = childElements_[childStart[r] + c];
         const Element& ce = hierarchy_[child];
         // Links join elements whose lives overlap.
         if (ce.frameEnd <= other.frameBegin || other.frameEnd <= ce.frameBegin) continue;
@@ -277,11 +279,13 @@ uint64_t HierarchicalSolver::refine() {
   }
   fillHoles(holes);
   work.addTo(work_);
+  if (refined > 0) overlayCover_.rebuild(hierarchy_);
   return refined;
 }
 
 void HierarchicalSolver::splitPlanned(std::vector<uint32_t>& childStart) {
   childStart.assign(1, 0);
+  childElements_.clear();
   for (size_t j = 0; j < pending_.size(); ++j) {
     const Refinement& plan = plans_[j];
     Link& link = links_[pending_[j]];
@@ -290,23 +294,51 @@ void HierarchicalSolver::splitPlanned(std::vector<uint32_t>& childStart) {
       if (plan.asked) link.error = 0;
       continue;
     }
-    const uint32_t e = plan.element;
-    if (hierarchy_[e].isLeaf()) {
-      if (plan.split == Split::Space) {
-        hierarchy_.splitInSpace(e);
-        ++spaceSplits_;
-      } else {
-        hierarchy_.splitInTime(e);
-        ++timeSplits_;
-      }
-    } else if (hierarchy_[e].split != plan.split) {
-      // Competing subdivisions: the element is split the other way already, so the link
-      // moves down to those children, where the split it asked for can be made (the paper's
-      // approach, and its main cost on LIGHT).
-      ++pushdowns_;
-    }
-    childStart.push_back(childStart.back() + childCount(hierarchy_[e].split));
+    splitFor(plan.element, plan.split);
+    childStart.push_back(uint32_t(childElements_.size()));
   }
+}
+
+void HierarchicalSolver::splitFor(uint32_t e, Split split) {
+  if (hierarchy_[e].isOverlay()) return splitOverlayFor(e, split);
+  if (hierarchy_[e].isLeaf()) {
+    if (split == Split::Space) {
+      hierarchy_.splitInSpace(e);
+      ++spaceSplits_;
+    } else {
+      hierarchy_.splitInTime(e);
+      ++timeSplits_;
+    }
+  } else if (hierarchy_[e].split != split) {
+    // Competing subdivisions: the element is split the other way already. A time-split
+    // element's overlays take a link that asks for a space split, where the oracle says so;
+    // otherwise the link moves down to the children, where the split it asked for can be made
+    // (the paper's approach, and its main cost on LIGHT).
+    if (split == Split::Space && oracle_->competingSplits() == CompetingSplits::Overlay) {
+      const uint32_t before = hierarchy_.size();
+      const uint32_t first = hierarchy_.overlaysOf(e);
+      if (hierarchy_.size() > before) coverOverlays(first);
+      for (uint32_t c = 0; c < 4; ++c) childElements_.push_back(first + c);
+      return;
+    }
+    ++pushdowns_;
+  }
+  for (int c = 0; c < childCount(hierarchy_[e].split); ++c)
+    childElements_.push_back(hierarchy_[e].firstChild + uint32_t(c));
+}
+
+void HierarchicalSolver::splitOverlayFor(uint32_t overlay, Split split) {
+  if (split == Split::Time) {
+    for (uint32_t half : timeHalvesOf(hierarchy_, overlay)) childElements_.push_back(half);
+    return;
+  }
+  if (hierarchy_[overlay].isLeaf()) coverOverlays(hierarchy_.splitInSpace(overlay));
+  for (uint32_t c = 0; c < 4; ++c) childElements_.push_back(hierarchy_[overlay].firstChild + c);
+}
+
+void HierarchicalSolver::coverOverlays(uint32_t first) {
+  ++overlaySplits_;
+  for (uint32_t c = 0; c < 4; ++c) spaceSplits_ += coverInPartition(hierarchy_, first + c);
 }
 
 void HierarchicalSolver::placeChildren(const std::vector<uint32_t>& childStart,
@@ -352,6 +384,7 @@ void HierarchicalSolver::gather() {
   for (const Link& link : links_)
     gatherSums_[link.receiver] +=
         double(link.formFactor) * glm::dvec3(hierarchy_[link.sender].radiosity);
+  overlayCover_.scatter(gatherSums_);
   parallelFor(hierarchy_.size(),
               [&](size_t e) { hierarchy_[uint32_t(e)].gathered = Rgb(gatherSums_[e]); });
 }
@@ -413,6 +446,8 @@ double HierarchicalSolver::pushPull(bool emit) {
                  Rgb(0.0f), emit, faceChange[f]);
       },
       1);
+  overlayCover_.pull(hierarchy_);
+  overlayCover_.spread(hierarchy_, radiositySpread_);
   double largest = 0;
   for (double change : faceChange) largest = std::max(largest, change);
   return largest;
@@ -439,7 +474,7 @@ Rgb HierarchicalSolver::pull(uint32_t e, uint32_t face, const ParamPolygon& doma
 void HierarchicalSolver::collectLeaves() {
   leaves_.clear();
   for (uint32_t e = 0; e < hierarchy_.size(); ++e)
-    if (hierarchy_[e].isLeaf()) leaves_.push_back(e);
+    if (hierarchy_[e].isLeaf() && !hierarchy_[e].isOverlay()) leaves_.push_back(e);
 }
 
 void HierarchicalSolver::setLeaves(const std::vector<double>& x) {
@@ -452,6 +487,7 @@ void HierarchicalSolver::setLeaves(const std::vector<double>& x) {
         pull(uint32_t(f), uint32_t(f), ParamPolygon::wholeFace(scene.faces[f].vertexCount));
       },
       1);
+  overlayCover_.pull(hierarchy_);
 }
 
 void HierarchicalSolver::getLeaves(std::vector<double>& x) const {
@@ -554,7 +590,7 @@ void HierarchicalSolver::noteBytes(uint64_t scratch) {
 uint64_t HierarchicalSolver::bytes() const {
   return hierarchy_.bytes() + links_.size() * sizeof(Link) +
          radiositySpread_.size() * sizeof(float) + gatherSums_.size() * sizeof(glm::dvec3) +
-         budgets_.size() * sizeof(ReceiverBudget);
+         budgets_.size() * sizeof(ReceiverBudget) + overlayCover_.bytes();
 }
 
 void HierarchicalSolver::noteChange(double change) {
@@ -620,6 +656,7 @@ Counts HierarchicalSolver::counts() const {
   c.spaceSplits = spaceSplits_;
   c.timeSplits = timeSplits_;
   c.pushdowns = pushdowns_;
+  c.overlaySplits = overlaySplits_;
   c.rays = work_.rays;
   c.formFactors = work_.formFactors;
   c.clearShafts = work_.clearShafts;

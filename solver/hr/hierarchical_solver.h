@@ -10,6 +10,7 @@
 #include "solver/hr/hierarchy.h"
 #include "solver/hr/link.h"
 #include "solver/hr/oracle.h"
+#include "solver/hr/overlays.h"
 #include "solver/hr/solution.h"
 
 namespace strad {
@@ -75,9 +76,15 @@ class HierarchicalSolver {
   bool senderTooCoarse(const Link& link) const;
   bool splittableInSpace(uint32_t e) const;
   Link makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const;
-  // Splits the planned elements of pending_[j] serially, in order; returns the child links'
-  // offsets in children_ for each.
+  // Splits the planned elements of pending_[j] serially, in order; returns the offsets in
+  // childElements_ (and children_) of the elements that take each link over.
   void splitPlanned(std::vector<uint32_t>& childStart);
+  // Makes the split asked of e where it is missing and appends to childElements_ the elements
+  // that take the link over.
+  void splitFor(uint32_t e, Split split);
+  void splitOverlayFor(uint32_t overlay, Split split);
+  // Counts a new group of four overlays from `first` and covers them in the partition.
+  void coverOverlays(uint32_t first);
   // Puts the children in place of their parents: the first in its parent's slot, the others
   // at the end; holes left by parents without children are filled at the end of refine().
   void placeChildren(const std::vector<uint32_t>& childStart, std::vector<uint32_t>& holes);
@@ -129,10 +136,13 @@ class HierarchicalSolver {
   std::vector<Refinement> plans_;
   std::vector<Link> children_;
   std::vector<uint8_t> childExists_;
-  std::vector<uint32_t> leaves_;  // in element order, for GMRES
+  std::vector<uint32_t> childElements_;
+  std::vector<uint32_t> leaves_;  // of the partition, in element order, for GMRES
+  OverlayCover overlayCover_;
   PhaseTimes timing_;
   OracleWork work_;
-  uint64_t spaceSplits_ = 0, timeSplits_ = 0, pushdowns_ = 0, iterations_ = 0, passes_ = 0;
+  uint64_t spaceSplits_ = 0, timeSplits_ = 0, pushdowns_ = 0, overlaySplits_ = 0;
+  uint64_t iterations_ = 0, passes_ = 0;
   uint64_t peakBytes_ = 0;
   bool converged_ = false;
   double lastChange_ = 0;

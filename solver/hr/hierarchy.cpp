@@ -120,7 +120,10 @@ SpacePath spacePathOf(const std::vector<Element>& elements, uint32_t e) {
   uint8_t reversed[64];
   int n = 0;
   for (uint32_t p = elements[e].parent; p != kNoElement; e = p, p = elements[p].parent)
-    if (elements[p].split == Split::Space) reversed[n++] = uint8_t(e - elements[p].firstChild);
+    if (elements[e].isOverlay())
+      reversed[n++] = elements[e].overlayQuadrant;
+    else if (elements[p].split == Split::Space)
+      reversed[n++] = uint8_t(e - elements[p].firstChild);
   path.face = e;
   path.levels = n;
   for (int i = 0; i < n; ++i) path.child[i] = reversed[n - 1 - i];
@@ -196,7 +199,10 @@ uint32_t Hierarchy::appendChildren(uint32_t e, Split split, int count) {
   child.parent = e;
   child.firstChild = kNoElement;
   child.gathered = Rgb(0.0f);
-  for (int i = 0; i < count; ++i) elements_.push_back(child);
+  for (int i = 0; i < count; ++i) {
+    if (child.isOverlay()) child.overlayQuadrant = uint8_t(i);
+    elements_.push_back(child);
+  }
   elements_[e].split = split;
   elements_[e].firstChild = first;
   return first;
@@ -209,11 +215,35 @@ uint32_t Hierarchy::splitInSpace(uint32_t e) {
 uint32_t Hierarchy::splitInTime(uint32_t e) {
   const Element parent = elements_[e];
   if (parent.frameCount() < 2) throw std::logic_error("time split of a single frame");
+  if (parent.isOverlay()) throw std::logic_error("time split of an overlay");
   const uint32_t first = appendChildren(e, Split::Time, 2);
   const uint16_t middle = uint16_t(parent.frameBegin + (parent.frameCount() + 1) / 2);
   elements_[first].frameEnd = middle;
   elements_[first + 1].frameBegin = middle;
   return first;
+}
+
+uint32_t Hierarchy::overlaysOf(uint32_t e) {
+  if (elements_[e].split != Split::Time || elements_[e].isOverlay())
+    throw std::logic_error("overlays of an element not split in time");
+  const auto [it, made] = overlays_.try_emplace(e, uint32_t(elements_.size()));
+  if (!made) return it->second;
+  Element overlay = elements_[e];
+  overlay.parent = e;
+  overlay.firstChild = kNoElement;
+  overlay.split = Split::None;
+  overlay.gathered = Rgb(0.0f);
+  for (int i = 0; i < 4; ++i) {
+    overlay.overlayQuadrant = uint8_t(i);
+    elements_.push_back(overlay);
+  }
+  return it->second;
+}
+
+uint32_t Hierarchy::anchorOf(uint32_t overlay) const {
+  uint32_t e = overlay;
+  while (elements_[e].isOverlay()) e = elements_[e].parent;
+  return e;
 }
 
 }  // namespace strad

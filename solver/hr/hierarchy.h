@@ -3,6 +3,7 @@
 // face, the element's path of space splits and the placement at a frame.
 #pragma once
 
+#include <unordered_map>
 #include <vector>
 
 #include "solver/hr/element.h"
@@ -56,12 +57,20 @@ class Hierarchy {
   double areaOf(uint32_t e) const;
   double areaOf(uint32_t face, const ParamPolygon& domain) const;
 
-  // Splits a leaf; returns its first child. Children start with the parent's radiosity.
+  // Splits a leaf; returns its first child. Children start with the parent's radiosity. An
+  // overlay's space children are overlays; an overlay is never split in time.
   uint32_t splitInSpace(uint32_t e);
   uint32_t splitInTime(uint32_t e);
+  // The first of the four overlays of a time-split element (element.h), made on first use.
+  uint32_t overlaysOf(uint32_t e);
+  // An overlay's nearest ancestor in the partition: the time-split element it overlays.
+  uint32_t anchorOf(uint32_t overlay) const;
 
-  // Accounted bytes: the elements (the pool's spare capacity shows in the peak RSS only).
-  uint64_t bytes() const { return elements_.size() * sizeof(Element); }
+  // Accounted bytes: the elements and the overlays' index (the pool's spare capacity shows in
+  // the peak RSS only).
+  uint64_t bytes() const {
+    return elements_.size() * sizeof(Element) + overlays_.size() * 2 * sizeof(uint32_t);
+  }
 
  private:
   // A face's area element at the four corners of its parameter square (bilinear between).
@@ -77,6 +86,7 @@ class Hierarchy {
   uint32_t rootCount_;
   std::vector<AreaJacobian> jacobians_;  // per face
   std::vector<Element> elements_;
+  std::unordered_map<uint32_t, uint32_t> overlays_;  // time-split element -> its first overlay
 };
 
 }  // namespace strad

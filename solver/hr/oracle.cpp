@@ -33,6 +33,14 @@ const std::vector<OracleEntry>& oracleRegistry() {
        [](const Visibility& v, const SolverSettings& s) {
          return std::make_unique<BfOracle>(v, s, BfOptions{"bf-uniform", TimeSampling::Uniform});
        }},
+      {"bf-overlay",
+       "BF whose space splits of time-split elements are overlays, not pushdowns (the paper's "
+       "future work 2)",
+       [](const Visibility& v, const SolverSettings& s) {
+         return std::make_unique<BfOracle>(
+             v, s,
+             BfOptions{"bf-overlay", TimeSampling::MotionVolumes, false, CompetingSplits::Overlay});
+       }},
       {"bf-receiver",
        "BF against the receiver's own radiosity, with a floor at 1 % of the brightest",
        [](const Visibility& v, const SolverSettings& s) {

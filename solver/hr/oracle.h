@@ -42,6 +42,11 @@ struct ReceiverBudget {
   uint32_t links = 0;
 };
 
+// What a refinement does with a link that asks for a space split of an element split in time
+// already: push the link down to the time children (the paper's way), or move it to the
+// element's overlays, which split it in space over its whole life (hr/overlays.h).
+enum class CompetingSplits { Pushdown, Overlay };
+
 class Oracle {
  public:
   virtual ~Oracle() = default;
@@ -56,6 +61,7 @@ class Oracle {
   virtual bool mustRefine(double error, double tolerance, double brightest,
                           const ReceiverBudget& receiver) const;
   virtual bool needsReceiverBudget() const { return false; }
+  virtual CompetingSplits competingSplits() const { return CompetingSplits::Pushdown; }
 };
 
 // An oracle of the registry: its --oracle name, a line for --help, and how to make it.

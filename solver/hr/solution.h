@@ -59,6 +59,7 @@ void forEachField(Visit&& visit,
 
 struct Counts {
   uint64_t elements = 0, links = 0, spaceSplits = 0, timeSplits = 0, pushdowns = 0;
+  uint64_t overlaySplits = 0;  // groups of four overlays made (hr/overlays.h)
   uint64_t rays = 0, formFactors = 0;
   uint64_t clearShafts = 0;   // visibility estimates no ray was needed for: nothing in the shaft
   uint64_t iterations = 0;    // steps of gather and push-pull (GMRES applies one a product)
@@ -74,6 +75,7 @@ void forEachField(Visit&& visit,
   visit("space_splits", c.spaceSplits...);
   visit("time_splits", c.timeSplits...);
   visit("pushdowns", c.pushdowns...);
+  visit("overlay_splits", c.overlaySplits...);
   visit("rays", c.rays...);
   visit("form_factors", c.formFactors...);
   visit("clear_shafts", c.clearShafts...);

@@ -124,7 +124,12 @@ PhaseTimes readTiming(const JsonCursor& c) {
 
 Counts readCounts(const JsonCursor& c) {
   Counts counts;
-  forEachField(Reader{c}, counts);
+  // overlay_splits came after the first reports: one without it made none.
+  forEachField(
+      [&c](const char* key, uint64_t& value) {
+        if (std::string_view(key) != "overlay_splits" || c.find(key)) read(c[key], value);
+      },
+      counts);
   return counts;
 }
 

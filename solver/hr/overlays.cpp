@@ -1,0 +1,128 @@
+#include "solver/hr/overlays.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace strad {
+
+namespace {
+
+// Where an overlay lies: its anchor in the partition and the quadrants down to it, root first.
+struct OverlayPath {
+  uint32_t anchor = kNoElement;
+  std::vector<uint8_t> quadrants;
+};
+
+OverlayPath pathOf(const Hierarchy& h, uint32_t overlay) {
+  OverlayPath path;
+  uint32_t e = overlay;
+  for (; h[e].isOverlay(); e = h[e].parent) path.quadrants.push_back(h[e].overlayQuadrant);
+  std::reverse(path.quadrants.begin(), path.quadrants.end());
+  path.anchor = e;
+  return path;
+}
+
+}  // namespace
+
+uint64_t coverInPartition(Hierarchy& h, uint32_t overlay) {
+  const OverlayPath path = pathOf(h, overlay);
+  uint64_t splits = 0;
+  const auto visit = [&](auto&& self, uint32_t x, size_t depth) -> void {
+    if (depth == path.quadrants.size()) return;
+    if (h[x].isLeaf()) {
+      h.splitInSpace(x);
+      ++splits;
+    }
+    if (h[x].split == Split::Space)
+      return self(self, h[x].firstChild + path.quadrants[depth], depth + 1);
+    for (uint32_t c = 0; c < 2; ++c) self(self, h[x].firstChild + c, depth);
+  };
+  visit(visit, path.anchor, 0);
+  return splits;
+}
+
+std::array<uint32_t, 2> timeHalvesOf(Hierarchy& h, uint32_t overlay) {
+  const OverlayPath path = pathOf(h, overlay);
+  const size_t n = path.quadrants.size();
+  std::array<uint32_t, 2> halves{};
+  for (uint32_t t = 0; t < 2; ++t) {
+    uint32_t x = h[path.anchor].firstChild + t;
+    size_t depth = 0;
+    while (depth < n && h[x].split == Split::Space) x = h[x].firstChild + path.quadrants[depth++];
+    if (depth < n) {
+      // A time split above the domain: the half is an overlay of it.
+      if (h[x].split != Split::Time) throw std::logic_error("an overlay's domain left uncovered");
+      x = h.overlaysOf(x) + path.quadrants[depth++];
+      for (; depth < n; ++depth) {
+        if (h[x].isLeaf()) h.splitInSpace(x);
+        x = h[x].firstChild + path.quadrants[depth];
+      }
+    }
+    halves[t] = x;
+  }
+  return halves;
+}
+
+void OverlayCover::rebuild(const Hierarchy& h) {
+  overlays_.clear();
+  start_.assign(1, 0);
+  covered_.clear();
+  for (uint32_t e = 0; e < h.size(); ++e) {
+    if (!h[e].isOverlay()) continue;
+    const OverlayPath path = pathOf(h, e);
+    const double area = h.areaOf(e);
+    const auto visit = [&](auto&& self, uint32_t x, size_t depth) -> void {
+      if (depth == path.quadrants.size()) return covered_.push_back({x, 1.0f});
+      if (h[x].split == Split::Space)
+        return self(self, h[x].firstChild + path.quadrants[depth], depth + 1);
+      if (h[x].split == Split::Time) {
+        for (uint32_t c = 0; c < 2; ++c) self(self, h[x].firstChild + c, depth);
+        return;
+      }
+      // A leaf coarser than the domain (an overlay no link reaches): its share of it.
+      covered_.push_back({x, float(area / h.areaOf(x))});
+    };
+    visit(visit, path.anchor, 0);
+    overlays_.push_back(e);
+    start_.push_back(uint32_t(covered_.size()));
+  }
+}
+
+void OverlayCover::scatter(std::vector<glm::dvec3>& gathered) const {
+  for (size_t i = 0; i < overlays_.size(); ++i) {
+    const glm::dvec3 light = gathered[overlays_[i]];
+    for (uint32_t c = start_[i]; c < start_[i + 1]; ++c)
+      gathered[covered_[c].element] += double(covered_[c].share) * light;
+  }
+}
+
+void OverlayCover::pull(Hierarchy& h) const {
+  for (size_t i = 0; i < overlays_.size(); ++i) {
+    glm::dvec3 sum(0.0);
+    double frames = 0;
+    for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
+      const Element& x = h[covered_[c].element];
+      sum += double(x.frameCount()) * glm::dvec3(x.radiosity);
+      frames += x.frameCount();
+    }
+    h[overlays_[i]].radiosity = Rgb(sum / frames);
+  }
+}
+
+void OverlayCover::spread(const Hierarchy& h, std::vector<float>& spread) const {
+  for (size_t i = 0; i < overlays_.size(); ++i) {
+    const Rgb b = h[overlays_[i]].radiosity;
+    float stray = 0.0f;
+    for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
+      const uint32_t x = covered_[c].element;
+      stray = std::max(stray, maxAbs(h[x].radiosity - b) + spread[x]);
+    }
+    spread[overlays_[i]] = stray;
+  }
+}
+
+uint64_t OverlayCover::bytes() const {
+  return (overlays_.size() + start_.size()) * sizeof(uint32_t) + covered_.size() * sizeof(Covered);
+}
+
+}  // namespace strad
