@@ -142,3 +142,18 @@ TEST_CASE("forced to one-frame leaves, overlays give pushdown's solution", "[ove
     for (size_t o = 0; o < solutions[0][k].size(); ++o)
       CHECK(solutions[1][k][o] == solutions[0][k][o]);
 }
+
+TEST_CASE("bf: a form factor may vary in time only where a motion volume enters the shaft",
+          "[overlays]") {
+  // blocker-crossing: face 0 the emitter, 1 the receiver, the blocker crossing between them;
+  // static-room: nothing moves.
+  for (const char* name : {"blocker-crossing", "static-room"}) {
+    const Scene scene = test::analyticScene(name);
+    SolverSettings settings;
+    settings.oracle = "bf-overlay";
+    const SolveSetup setup(scene, settings);
+    const Hierarchy h(setup.placement(), {0, setup.frames()});
+    INFO(name);
+    CHECK(setup.oracle().mayVaryInTime(h, 1, 0) == (std::string(name) == "blocker-crossing"));
+  }
+}

@@ -211,6 +211,19 @@ void BfOracle::forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& 
   evenlySpaced(n, count, [&](int i) { visit(facing[i], double(n) / taken); });
 }
 
+bool BfOracle::mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const {
+  // As forEachTimeSample: a static pair whose shaft no motion volume enters is the same at
+  // every frame.
+  const Pair pair(hierarchy, receiver, sender);
+  if (!pair.bothStatic) return true;
+  const int begin = std::max(hierarchy[receiver].frameBegin, hierarchy[sender].frameBegin),
+            end = std::min(hierarchy[receiver].frameEnd, hierarchy[sender].frameEnd);
+  thread_local std::vector<int> crossing;
+  occluders_.volumes().framesCrossing(Shaft(pair.receiverAt(begin), pair.senderAt(begin)), 0, begin,
+                                      end, crossing);
+  return !crossing.empty();
+}
+
 LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                                 OracleWork& work) const {
   const Element& r = hierarchy[receiver];

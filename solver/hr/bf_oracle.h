@@ -37,6 +37,7 @@ class BfOracle : public Oracle {
   BfOracle(const Visibility& visibility, const SolverSettings& settings, BfOptions options = {});
   std::string name() const override { return options_.name; }
   CompetingSplits competingSplits() const override { return options_.competing; }
+  bool mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const override;
   LinkEstimate estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                         OracleWork& work) const override;
 

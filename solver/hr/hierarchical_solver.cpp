@@ -241,7 +241,11 @@ uint64_t HierarchicalSolver::refine() {
   std::vector<uint32_t> childStart, holes;
   while (!pending_.empty()) {
     plans_.resize(pending_.size());
-    parallelFor(pending_.size(), [&](size_t j) { plans_[j] = refinementOf(links_[pending_[j]]); });
+    parallelFor(pending_.size(), [&](size_t j) {
+      const Link& link = links_[pending_[j]];
+      plans_[j] = refinementOf(link);
+      plans_[j].toOverlays = overlaysTake(link, plans_[j]);
+    });
     // The memory cap, before the round allocates: each refined link adds at most 4 elements and
     // 4 links, whose estimates are the round's slow part.
     const uint64_t refining = uint64_t(std::count_if(
@@ -294,12 +298,26 @@ void HierarchicalSolver::splitPlanned(std::vector<uint32_t>& childStart) {
       if (plan.asked) link.error = 0;
       continue;
     }
-    splitFor(plan.element, plan.split);
+    splitFor(plan.element, plan);
     childStart.push_back(uint32_t(childElements_.size()));
   }
 }
 
-void HierarchicalSolver::splitFor(uint32_t e, Split split) {
+bool HierarchicalSolver::overlaysTake(const Link& link, const Refinement& plan) const {
+  const uint32_t e = plan.element;
+  if (e == kNoElement || plan.split != Split::Space || hierarchy_[e].split != Split::Time ||
+      hierarchy_[e].isOverlay() || oracle_->competingSplits() != CompetingSplits::Overlay)
+    return false;
+  // The other end must live whenever the element does: then the overlays' links, over its
+  // whole life, carry what its time children's would.
+  const Element& other = hierarchy_[e == link.receiver ? link.sender : link.receiver];
+  if (other.frameBegin > hierarchy_[e].frameBegin || other.frameEnd < hierarchy_[e].frameEnd)
+    return false;
+  return !oracle_->mayVaryInTime(hierarchy_, link.receiver, link.sender);
+}
+
+void HierarchicalSolver::splitFor(uint32_t e, const Refinement& plan) {
+  const Split split = plan.split;
   if (hierarchy_[e].isOverlay()) return splitOverlayFor(e, split);
   if (hierarchy_[e].isLeaf()) {
     if (split == Split::Space) {
@@ -314,7 +332,7 @@ void HierarchicalSolver::splitFor(uint32_t e, Split split) {
     // element's overlays take a link that asks for a space split, where the oracle says so;
     // otherwise the link moves down to the children, where the split it asked for can be made
     // (the paper's approach, and its main cost on LIGHT).
-    if (split == Split::Space && oracle_->competingSplits() == CompetingSplits::Overlay) {
+    if (plan.toOverlays) {
       const uint32_t before = hierarchy_.size();
       const uint32_t first = hierarchy_.overlaysOf(e);
       if (hierarchy_.size() > before) coverOverlays(first);

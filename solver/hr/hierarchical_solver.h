@@ -65,7 +65,11 @@ class HierarchicalSolver {
     uint32_t element = kNoElement;
     Split split = Split::None;
     bool asked = false;
+    bool toOverlays = false;  // a space split of a time-split element that its overlays take
   };
+  // Whether the plan's element is time-split, asked for a space split, and its overlays take
+  // the link (CompetingSplits::Overlay, and a form factor that does not vary in time).
+  bool overlaysTake(const Link& link, const Refinement& plan) const;
   Refinement refinementOf(const Link& link) const;
   bool wantsRefinement(const Link& link) const;
   // |error| times the sender's radiosity: the error the link makes in its receiver.
@@ -81,7 +85,7 @@ class HierarchicalSolver {
   void splitPlanned(std::vector<uint32_t>& childStart);
   // Makes the split asked of e where it is missing and appends to childElements_ the elements
   // that take the link over.
-  void splitFor(uint32_t e, Split split);
+  void splitFor(uint32_t e, const Refinement& plan);
   void splitOverlayFor(uint32_t overlay, Split split);
   // Counts a new group of four overlays from `first` and covers them in the partition.
   void coverOverlays(uint32_t first);

@@ -34,8 +34,8 @@ const std::vector<OracleEntry>& oracleRegistry() {
          return std::make_unique<BfOracle>(v, s, BfOptions{"bf-uniform", TimeSampling::Uniform});
        }},
       {"bf-overlay",
-       "BF whose space splits of time-split elements are overlays, not pushdowns (the paper's "
-       "future work 2)",
+       "BF whose links that do not vary in time split time-split elements in space by overlays, "
+       "not pushdowns (the paper's future work 2)",
        [](const Visibility& v, const SolverSettings& s) {
          return std::make_unique<BfOracle>(
              v, s,

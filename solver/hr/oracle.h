@@ -62,6 +62,12 @@ class Oracle {
                           const ReceiverBudget& receiver) const;
   virtual bool needsReceiverBudget() const { return false; }
   virtual CompetingSplits competingSplits() const { return CompetingSplits::Pushdown; }
+  // Whether the link's form factor may differ between the frames both elements cover. Under
+  // CompetingSplits::Overlay only a link that may not goes to overlays: over the whole life
+  // its form factor is then each time child's, and nothing is lost by not pushing it down.
+  virtual bool mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const {
+    return true;
+  }
 };
 
 // An oracle of the registry: its --oracle name, a line for --help, and how to make it.
