@@ -1,6 +1,7 @@
 // Overlays (hr/overlays.h): a time-split element split in space over its whole life. Their
 // geometry is the partition's at the same domain, their light lands on the partition without
-// loss, and a solve that makes them keeps the analytic answers and the energy balance.
+// loss, and only links that cannot vary in time go to them. Solves with overlays against the
+// analytic answers and the energy balance are in space_time_test.cpp.
 #include "solver/hr/overlays.h"
 
 #include <catch2/catch.hpp>
@@ -96,27 +97,6 @@ TEST_CASE("an overlay's time halves: the partition where no time split is above,
   CHECK(h.anchorOf(halves[0]) == s.early);
   CHECK(h.keyOf(halves[0]).path == 3);
   CHECK(h[halves[0]].frameEnd == 4);
-}
-
-TEST_CASE("with overlays, a transient blocker's unshadowed frames keep the analytic answer",
-          "[overlays]") {
-  const Scene scene = test::analyticScene("blocker-crossing");
-  SolverSettings settings;
-  settings.minArea = 0.004;
-  settings.oracle = "bf-overlay";
-  const SolveSetup setup(scene, settings);
-  HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(),
-                            {0, setup.frames()});
-  solver.solve();
-  CHECK(solver.counts().overlaySplits > 0);
-  for (int k = 0; k < scene.animation.frames; ++k) {
-    INFO("frame " << k);
-    const float receiver = solver.objectRadiosity(k)[1].x;
-    if (k >= 10 && k <= 14)
-      CHECK(receiver < 0.9 * 0.199825);
-    else
-      CHECK(receiver == Approx(0.199825).epsilon(0.01));
-  }
 }
 
 TEST_CASE("forced to one-frame leaves, overlays give pushdown's solution", "[overlays]") {

@@ -66,38 +66,43 @@ TEST_CASE("nothing moves: no time split, and the static solution", "[spacetime]"
 
 TEST_CASE("a transient blocker splits time around its frames only", "[spacetime]") {
   const Scene scene = test::analyticScene("blocker-crossing");
-  // The smallest area that was the default before it became relative to the scene: finer,
-  // the links of elements that span [10, 20), each with a temporal error just under the
-  // threshold, add up to a 2.6 % shadow at frames 15 to 19 (docs/known-issues.md).
-  SolverSettings settings;
-  settings.minArea = 0.004;
-  const SolveSetup setup(scene, settings);
-  HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(),
-                            {0, setup.frames()});
-  solver.solve();
-  // Unshadowed frames hold the exact unoccluded answer (the scene's description: F = 0.199825),
-  // shadowed ones (10 to 14) are darker.
-  for (int k = 0; k < scene.animation.frames; ++k) {
-    INFO("frame " << k);
-    const float receiver = solver.objectRadiosity(k)[1].x;
-    if (k >= 10 && k <= 14)
-      CHECK(receiver < 0.9 * 0.199825);
-    else
-      CHECK(receiver == Approx(0.199825).epsilon(0.01));
+  // Both policies for competing subdivisions: the overlays' light lands on the same frames.
+  for (const char* oracle : {"bf", "bf-overlay"}) {
+    // The smallest area that was the default before it became relative to the scene: finer,
+    // the links of elements that span [10, 20), each with a temporal error just under the
+    // threshold, add up to a 2.6 % shadow at frames 15 to 19 (docs/known-issues.md).
+    SolverSettings settings;
+    settings.minArea = 0.004;
+    settings.oracle = oracle;
+    const SolveSetup setup(scene, settings);
+    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(),
+                              {0, setup.frames()});
+    solver.solve();
+    if (settings.oracle == "bf-overlay") CHECK(solver.counts().overlaySplits > 0);
+    // Unshadowed frames hold the exact unoccluded answer (the scene's description:
+    // F = 0.199825), shadowed ones (10 to 14) are darker.
+    for (int k = 0; k < scene.animation.frames; ++k) {
+      INFO(oracle << " frame " << k);
+      const float receiver = solver.objectRadiosity(k)[1].x;
+      if (k >= 10 && k <= 14)
+        CHECK(receiver < 0.9 * 0.199825);
+      else
+        CHECK(receiver == Approx(0.199825).epsilon(0.01));
+    }
+    // Every time split falls where the blocker comes or goes: midpoint splits of [0, 40) that
+    // isolate frames 10 to 14 cut at 20, 10 and 15, and nowhere near frames 0 to 9 or 21 to 39.
+    const Hierarchy& h = solver.hierarchy();
+    int splits = 0;
+    for (uint32_t e = 0; e < h.size(); ++e) {
+      if (h[e].split != Split::Time) continue;
+      ++splits;
+      const int cut = h[h[e].firstChild + 1].frameBegin;
+      INFO(oracle << ": time split at frame " << cut);
+      CHECK(cut >= 10);
+      CHECK(cut <= 20);
+    }
+    CHECK(splits > 0);
   }
-  // Every time split falls where the blocker comes or goes: midpoint splits of [0, 40) that
-  // isolate frames 10 to 14 cut at 20, 10 and 15, and nowhere near frames 0 to 9 or 21 to 39.
-  const Hierarchy& h = solver.hierarchy();
-  int splits = 0;
-  for (uint32_t e = 0; e < h.size(); ++e) {
-    if (h[e].split != Split::Time) continue;
-    ++splits;
-    const int cut = h[h[e].firstChild + 1].frameBegin;
-    INFO("time split at frame " << cut);
-    CHECK(cut >= 10);
-    CHECK(cut <= 20);
-  }
-  CHECK(splits > 0);
 }
 
 TEST_CASE("furnace with a moving block: B = E / (1 - rho) at every frame, with every oracle",
