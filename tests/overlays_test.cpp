@@ -45,7 +45,7 @@ TEST_CASE("overlays are the quadrants of a time-split element over its life", "[
   for (uint32_t q = 0; q < 4; ++q) {
     const uint32_t o = first + q;
     CHECK(h[o].isOverlay());
-    CHECK(h.anchorOf(o) == 0);
+    CHECK(h[o].parent == 0);
     CHECK(h.faceOf(o) == 0);
     CHECK(h.keyOf(o).level == 1);
     CHECK(h.keyOf(o).path == q);
@@ -94,7 +94,7 @@ TEST_CASE("an overlay's time halves: the partition where no time split is above,
   const std::array<uint32_t, 2> halves = timeHalvesOf(h, first + 3);
   CHECK(halves[1] == h[s.late].firstChild + 3);
   CHECK(h[halves[0]].isOverlay());
-  CHECK(h.anchorOf(halves[0]) == s.early);
+  CHECK(h[halves[0]].parent == s.early);
   CHECK(h.keyOf(halves[0]).path == 3);
   CHECK(h[halves[0]].frameEnd == 4);
 }

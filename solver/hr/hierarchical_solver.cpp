@@ -298,7 +298,7 @@ void HierarchicalSolver::splitPlanned(std::vector<uint32_t>& childStart) {
       if (plan.asked) link.error = 0;
       continue;
     }
-    splitFor(plan.element, plan);
+    splitFor(plan);
     childStart.push_back(uint32_t(childElements_.size()));
   }
 }
@@ -316,7 +316,8 @@ bool HierarchicalSolver::overlaysTake(const Link& link, const Refinement& plan) 
   return !oracle_->mayVaryInTime(hierarchy_, link.receiver, link.sender);
 }
 
-void HierarchicalSolver::splitFor(uint32_t e, const Refinement& plan) {
+void HierarchicalSolver::splitFor(const Refinement& plan) {
+  const uint32_t e = plan.element;
   const Split split = plan.split;
   if (hierarchy_[e].isOverlay()) return splitOverlayFor(e, split);
   if (hierarchy_[e].isLeaf()) {

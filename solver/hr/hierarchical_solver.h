@@ -83,9 +83,9 @@ class HierarchicalSolver {
   // Splits the planned elements of pending_[j] serially, in order; returns the offsets in
   // childElements_ (and children_) of the elements that take each link over.
   void splitPlanned(std::vector<uint32_t>& childStart);
-  // Makes the split asked of e where it is missing and appends to childElements_ the elements
-  // that take the link over.
-  void splitFor(uint32_t e, const Refinement& plan);
+  // Makes the split the plan asks of its element where it is missing and appends to
+  // childElements_ the elements that take the link over.
+  void splitFor(const Refinement& plan);
   void splitOverlayFor(uint32_t overlay, Split split);
   // Counts a new group of four overlays from `first` and covers them in the partition.
   void coverOverlays(uint32_t first);

@@ -240,10 +240,4 @@ uint32_t Hierarchy::overlaysOf(uint32_t e) {
   return it->second;
 }
 
-uint32_t Hierarchy::anchorOf(uint32_t overlay) const {
-  uint32_t e = overlay;
-  while (elements_[e].isOverlay()) e = elements_[e].parent;
-  return e;
-}
-
 }  // namespace strad

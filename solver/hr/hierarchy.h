@@ -63,8 +63,6 @@ class Hierarchy {
   uint32_t splitInTime(uint32_t e);
   // The first of the four overlays of a time-split element (element.h), made on first use.
   uint32_t overlaysOf(uint32_t e);
-  // An overlay's nearest ancestor in the partition: the time-split element it overlays.
-  uint32_t anchorOf(uint32_t overlay) const;
 
   // Accounted bytes: the elements and the overlays' index (the pool's spare capacity shows in
   // the peak RSS only).

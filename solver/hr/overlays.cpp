@@ -22,22 +22,32 @@ OverlayPath pathOf(const Hierarchy& h, uint32_t overlay) {
   return path;
 }
 
-}  // namespace
-
-uint64_t coverInPartition(Hierarchy& h, uint32_t overlay) {
-  const OverlayPath path = pathOf(h, overlay);
-  uint64_t splits = 0;
+// Walks the partition from the anchor down to the overlay's domain along every time path:
+// reached(x) for each element with the domain, coarser(x) for each leaf above it, which
+// returns whether to go on into x (it may have split x in space).
+template <typename H, typename Reached, typename Coarser>
+void walkToDomain(H& h, const OverlayPath& path, Reached&& reached, Coarser&& coarser) {
   const auto visit = [&](auto&& self, uint32_t x, size_t depth) -> void {
-    if (depth == path.quadrants.size()) return;
-    if (h[x].isLeaf()) {
-      h.splitInSpace(x);
-      ++splits;
-    }
+    if (depth == path.quadrants.size()) return reached(x);
+    if (h[x].isLeaf() && !coarser(x)) return;
     if (h[x].split == Split::Space)
       return self(self, h[x].firstChild + path.quadrants[depth], depth + 1);
     for (uint32_t c = 0; c < 2; ++c) self(self, h[x].firstChild + c, depth);
   };
   visit(visit, path.anchor, 0);
+}
+
+}  // namespace
+
+uint64_t coverInPartition(Hierarchy& h, uint32_t overlay) {
+  uint64_t splits = 0;
+  walkToDomain(
+      h, pathOf(h, overlay), [](uint32_t) {},
+      [&](uint32_t x) {
+        h.splitInSpace(x);
+        ++splits;
+        return true;
+      });
   return splits;
 }
 
@@ -69,20 +79,17 @@ void OverlayCover::rebuild(const Hierarchy& h) {
   covered_.clear();
   for (uint32_t e = 0; e < h.size(); ++e) {
     if (!h[e].isOverlay()) continue;
-    const OverlayPath path = pathOf(h, e);
     const double area = h.areaOf(e);
-    const auto visit = [&](auto&& self, uint32_t x, size_t depth) -> void {
-      if (depth == path.quadrants.size()) return covered_.push_back({x, 1.0f});
-      if (h[x].split == Split::Space)
-        return self(self, h[x].firstChild + path.quadrants[depth], depth + 1);
-      if (h[x].split == Split::Time) {
-        for (uint32_t c = 0; c < 2; ++c) self(self, h[x].firstChild + c, depth);
-        return;
-      }
-      // A leaf coarser than the domain (an overlay no link reaches): its share of it.
-      covered_.push_back({x, float(area / h.areaOf(x))});
-    };
-    visit(visit, path.anchor, 0);
+    walkToDomain(
+        h, pathOf(h, e),
+        [&](uint32_t x) {
+          covered_.push_back({x, 1.0f});
+        },
+        [&](uint32_t x) {
+          // A leaf coarser than the domain (an overlay no link reaches): its share of it.
+          covered_.push_back({x, float(area / h.areaOf(x))});
+          return false;
+        });
     overlays_.push_back(e);
     start_.push_back(uint32_t(covered_.size()));
   }
