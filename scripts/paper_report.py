@@ -347,6 +347,11 @@ def ratio_text(x):
     return "%.2gx" % x if x < 1 else "%.1fx" % x
 
 
+def oracle_of(entry):
+    """The fastest space-time oracle at a level, when the sweep compared several."""
+    return " (`%s`)" % entry["spacetime_oracle"] if "spacetime_oracle" in entry else ""
+
+
 def section_trade(sweeps, figures):
     out = ["## 1. The speed/accuracy trade, against converged references\n\n"]
     if not sweeps:
@@ -360,7 +365,8 @@ def section_trade(sweeps, figures):
         "error here. The front of each mode is the runs no other run of that mode beats in "
         "both time and error. The equal-error speedup is the time each mode's front needs to "
         "reach an error, interpolated log-log between the runs that bracket it, and their "
-        "ratio; the paper's speedups are at its own (unmeasured) accuracy.\n\n")
+        "ratio; space-time's is its fastest oracle's there, each oracle on its own front "
+        "(section 2). The paper's speedups are at its own (unmeasured) accuracy.\n\n")
     if figures.available():
         out.append("![Pareto fronts](%s)\n\n" % figures.pareto(sweeps))
     rows = []
@@ -370,8 +376,8 @@ def section_trade(sweeps, figures):
                      if entry["level"] == "static default" else percent(entry["error"]))
             rows.append([scene.upper(), label,
                          seconds(entry["static_s"]) if "static_s" in entry else "not reached",
-                         seconds(entry["spacetime_s"]) if "spacetime_s" in entry
-                         else "not reached",
+                         seconds(entry["spacetime_s"]) + oracle_of(entry)
+                         if "spacetime_s" in entry else "not reached",
                          speedup_cell(entry),
                          "%.2fx" % PAPER[scene]["speedup"]])
     out.append("### Equal-error speedups\n\n")
@@ -830,8 +836,8 @@ def summary(paths):
             lines.append("%-8s at %5.1f %% error%s: %s" % (
                 r["scene"], 100 * entry["error"],
                 " (frame by frame's default)" if entry["level"] == "static default" else "",
-                "%.2fx (%.1f s / %.1f s)" % (entry["speedup"], entry["static_s"],
-                                             entry["spacetime_s"])
+                "%.2fx (%.1f s / %.1f s)%s" % (entry["speedup"], entry["static_s"],
+                                               entry["spacetime_s"], oracle_of(entry))
                 if "speedup" in entry else "not reached by " + " and ".join(entry["unreached"])))
         lines.append("%-8s reference self-error %.1f %%" % (
             r["scene"], 100 * r["reference"]["self_error"]))

@@ -98,3 +98,30 @@ TEST_CASE("a front wholly below an error bounds its time there by its fastest ru
   CHECK_FALSE(equalErrorSpeedup(baseline, candidate, 0.03).candidateAtMost);
   CHECK_FALSE(secondsAtMost({}, 0.1));
 }
+
+TEST_CASE("against several candidates the fastest one at the error wins, on its own front",
+          "[pareto]") {
+  // Baseline t = 20 / e. Candidate a: t = 0.2 / e, 2 s at 10 %. Candidate b ran once near
+  // there, at 2.1 s. The front of all their runs would put b's run at 10 % and claim 2.1 s.
+  const auto baseline = paretoFront(powerLaw(20, 1, {0.2, 0.05, 0.01}));
+  const auto a = paretoFront(powerLaw(0.2, 1, {0.2, 0.0125}));
+  const std::vector<TradePoint> b = {{2.1, 0.1, 0}, {100, 0.001, 1}};
+  const EqualErrorSpeedup at = equalErrorSpeedup(baseline, {a, b}, 0.1);
+  REQUIRE(at.speedup());
+  CHECK(*at.candidateSeconds == Approx(2));
+  CHECK(*at.speedup() == Approx(100));
+  CHECK_FALSE(at.candidateAtMost);
+  CHECK(at.candidate == 0u);
+  // Where only b reaches the error, b's time; where none does, the least bound.
+  const EqualErrorSpeedup fine = equalErrorSpeedup(baseline, {a, b}, 0.005);
+  CHECK(*fine.candidateSeconds == Approx(*secondsToReach(b, 0.005)));
+  CHECK(fine.candidate == 1u);
+  const EqualErrorSpeedup below = equalErrorSpeedup(baseline, {a, b}, 0.3);
+  CHECK_FALSE(below.candidateSeconds);
+  CHECK(below.candidateAtMost == Approx(1));
+  // No candidate: the baseline's side alone.
+  const EqualErrorSpeedup none =
+      equalErrorSpeedup(baseline, std::vector<std::vector<TradePoint>>{}, 0.1);
+  CHECK(*none.baselineSeconds == Approx(200));
+  CHECK_FALSE(none.speedup());
+}

@@ -150,6 +150,8 @@ TEST_CASE("each space-time oracle's equal-error speedup is read off its own fron
   }
   // The combined front is oracle a's, which dominates.
   CHECK(sweep["equal_error_speedup"][1]["speedup"].get<double>() == Approx(4));
+  CHECK(sweep["equal_error_speedup"][1]["spacetime_oracle"] == "a");
+  CHECK_FALSE(byOracle["a"][1].contains("spacetime_oracle"));
 }
 
 TEST_CASE("the reference's error is recovered from a synthetic convergence study",

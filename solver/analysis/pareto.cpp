@@ -60,8 +60,33 @@ std::optional<double> EqualErrorSpeedup::speedupAtMost() const {
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
                                     const std::vector<TradePoint>& candidateFront, double error) {
-  return {error, secondsToReach(baselineFront, error), secondsToReach(candidateFront, error),
-          secondsAtMost(baselineFront, error), secondsAtMost(candidateFront, error)};
+  return {error,
+          secondsToReach(baselineFront, error),
+          secondsToReach(candidateFront, error),
+          secondsAtMost(baselineFront, error),
+          secondsAtMost(candidateFront, error),
+          0};
+}
+
+EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
+                                    const std::vector<std::vector<TradePoint>>& candidateFronts,
+                                    double error) {
+  EqualErrorSpeedup best{error,        secondsToReach(baselineFront, error),
+                         std::nullopt, secondsAtMost(baselineFront, error),
+                         std::nullopt, std::nullopt};
+  std::optional<size_t> reaching, bounding;
+  for (size_t i = 0; i < candidateFronts.size(); ++i) {
+    if (const auto t = secondsToReach(candidateFronts[i], error);
+        t && (!best.candidateSeconds || *t < *best.candidateSeconds))
+      best.candidateSeconds = t, reaching = i;
+    if (const auto t = secondsAtMost(candidateFronts[i], error);
+        t && (!best.candidateAtMost || *t < *best.candidateAtMost))
+      best.candidateAtMost = t, bounding = i;
+  }
+  // A bound is quoted only where no candidate reaches the error, as for a single front.
+  if (best.candidateSeconds) best.candidateAtMost.reset();
+  best.candidate = best.candidateSeconds ? reaching : bounding;
+  return best;
 }
 
 }  // namespace strad

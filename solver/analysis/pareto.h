@@ -39,6 +39,9 @@ struct EqualErrorSpeedup {
   double error = 0;
   std::optional<double> baselineSeconds, candidateSeconds;
   std::optional<double> baselineAtMost, candidateAtMost;  // secondsAtMost
+  // Against several candidate fronts: the index of the one that gave candidateSeconds (or,
+  // where none reaches the error, candidateAtMost).
+  std::optional<size_t> candidate;
   // baseline / candidate, when both are known.
   std::optional<double> speedup() const;
   // baseline / candidate's bound, when the one is known and the other bounded.
@@ -49,5 +52,13 @@ struct EqualErrorSpeedup {
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
                                     const std::vector<TradePoint>& candidateFront, double error);
+
+// The same against the fastest of several candidates (oracles), each read off its own front:
+// the least time of those that reach the error; when none does, the least bound. The front of
+// all their runs together is not used, because interpolating between runs of two candidates
+// claims a trade that neither measured, and can fall below either candidate's own.
+EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
+                                    const std::vector<std::vector<TradePoint>>& candidateFronts,
+                                    double error);
 
 }  // namespace strad

@@ -86,6 +86,7 @@ json levelToJson(const SweepLevel& l) {
   // A front wholly below the error reaches it at no more than its fastest run's time.
   if (l.speedup.baselineAtMost) entry["static_at_most_s"] = *l.speedup.baselineAtMost;
   if (l.speedup.candidateAtMost) entry["spacetime_at_most_s"] = *l.speedup.candidateAtMost;
+  if (!l.oracle.empty()) entry["spacetime_oracle"] = l.oracle;
   if (const auto bound = l.speedup.speedupAtLeast()) entry["speedup_at_least"] = *bound;
   if (const auto bound = l.speedup.speedupAtMost()) entry["speedup_at_most"] = *bound;
   return entry;
@@ -142,13 +143,23 @@ std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
                                          const std::vector<double>& givenLevels, const Scene& scene,
                                          const std::string& oracle) {
   const std::vector<TradePoint> staticFront = paretoFront(pointsOf(runs, "static"));
-  const std::vector<TradePoint> spacetimeFront = paretoFront(pointsOf(runs, "spacetime", oracle));
+  std::vector<std::string> oracles;
+  if (!oracle.empty())
+    oracles.push_back(oracle);
+  else
+    for (const std::string& each : oraclesOf(runs, "spacetime")) oracles.push_back(each);
+  std::vector<std::vector<TradePoint>> spacetimeFronts;
+  for (const std::string& each : oracles)
+    spacetimeFronts.push_back(paretoFront(pointsOf(runs, "spacetime", each)));
+  const auto level = [&](const char* name, double error) {
+    SweepLevel l{name, equalErrorSpeedup(staticFront, spacetimeFronts, error), ""};
+    if (oracles.size() > 1 && l.speedup.candidate) l.oracle = oracles[*l.speedup.candidate];
+    return l;
+  };
   std::vector<SweepLevel> levels;
   if (const auto i = defaultRun(runs, "static", scene))
-    levels.push_back({kStaticDefault,
-                      equalErrorSpeedup(staticFront, spacetimeFront, runs[*i].accuracy.error.max)});
-  for (double error : givenLevels)
-    levels.push_back({"given", equalErrorSpeedup(staticFront, spacetimeFront, error)});
+    levels.push_back(level(kStaticDefault, runs[*i].accuracy.error.max));
+  for (double error : givenLevels) levels.push_back(level("given", error));
   return levels;
 }
 
@@ -211,7 +222,9 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
              "error.max_rel_rms, fastest first"},
             {"equal_error_speedup",
              "time each mode's front needs to reach the error, interpolated log-log between "
-             "the runs that bracket it, and static_s / spacetime_s; a front that does not "
+             "the runs that bracket it, and static_s / spacetime_s; spacetime_s is the least "
+             "over the space-time oracles, each on its own front (spacetime_oracle names the "
+             "fastest); a front that does not "
              "bracket the error is listed in unreached; one whose every run is below the "
              "error reaches it at no more than its fastest run's time (static_at_most_s, "
              "spacetime_at_most_s), which bounds the speedup (speedup_at_least, "
@@ -238,6 +251,7 @@ SweepReport readSweepReport(const JsonDocument& document) {
     level.speedup.candidateSeconds = readOptional(entry, "spacetime_s");
     level.speedup.baselineAtMost = readOptional(entry, "static_at_most_s");
     level.speedup.candidateAtMost = readOptional(entry, "spacetime_at_most_s");
+    if (const auto oracle = entry.find("spacetime_oracle")) level.oracle = oracle->string();
     sweep.levels.push_back(std::move(level));
   }
   return sweep;

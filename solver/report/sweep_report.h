@@ -27,11 +27,14 @@ struct SweepRun {
 struct SweepLevel {
   std::string level;  // "static default" (the static run at the default settings) or "given"
   EqualErrorSpeedup speedup;
+  // The space-time oracle whose front gave spacetime_s (or its bound), when several ran.
+  std::string oracle;
 };
 
 // The error levels the sweep reads the fronts at: the static default run's max_rel_rms when
 // the sweep has that run (at the defaults as `scene` resolves them), then `givenLevels`.
-// The space-time front is that of `oracle`'s runs, or of all of them when it is empty.
+// The space-time side is `oracle`'s front, or when it is empty the fastest oracle at each
+// level, each on its own front (equalErrorSpeedup over several fronts).
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
                                          const std::vector<double>& givenLevels, const Scene& scene,
                                          const std::string& oracle = "");
