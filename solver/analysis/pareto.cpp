@@ -60,12 +60,10 @@ std::optional<double> EqualErrorSpeedup::speedupAtMost() const {
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
                                     const std::vector<TradePoint>& candidateFront, double error) {
-  return {error,
-          secondsToReach(baselineFront, error),
-          secondsToReach(candidateFront, error),
-          secondsAtMost(baselineFront, error),
-          secondsAtMost(candidateFront, error),
-          0};
+  // A front either reaches the error or lies wholly below it, never both: one candidate's
+  // result is the fastest of one.
+  return equalErrorSpeedup(baselineFront, std::vector<std::vector<TradePoint>>{candidateFront},
+                           error);
 }
 
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,

@@ -56,7 +56,7 @@ EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront
 // The same against the fastest of several candidates (oracles), each read off its own front:
 // the least time of those that reach the error; when none does, the least bound. The front of
 // all their runs together is not used, because interpolating between runs of two candidates
-// claims a trade that neither measured, and can fall below either candidate's own.
+// claims a trade that neither measured, and can fall below the faster candidate's own.
 EqualErrorSpeedup equalErrorSpeedup(const std::vector<TradePoint>& baselineFront,
                                     const std::vector<std::vector<TradePoint>>& candidateFronts,
                                     double error);
