@@ -218,10 +218,7 @@ bool BfOracle::mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint
   if (!pair.bothStatic) return true;
   const int begin = std::max(hierarchy[receiver].frameBegin, hierarchy[sender].frameBegin),
             end = std::min(hierarchy[receiver].frameEnd, hierarchy[sender].frameEnd);
-  thread_local std::vector<int> crossing;
-  occluders_.volumes().framesCrossing(Shaft(pair.receiverAt(begin), pair.senderAt(begin)), 0, begin,
-                                      end, crossing);
-  return !crossing.empty();
+  return visibilityMayChange(pair, begin, end);
 }
 
 LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
