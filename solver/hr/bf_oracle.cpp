@@ -37,7 +37,8 @@ struct BfOracle::Pair {
   const Placement& placement;
   ElementLocation receiver, sender;
   uint64_t seed;
-  bool bothStatic;  // then the polygons are the same at every frame
+  bool bothStatic;                          // then the polygons are the same at every frame
+  uint32_t receiverSurface, senderSurface;  // their time roots, which name them in the memo
 
   Pair(const Hierarchy& h, uint32_t r, uint32_t s)
       : placement(h.placement()),
@@ -46,7 +47,9 @@ struct BfOracle::Pair {
         // The same element pair draws the same rays at every frame and in every solve.
         seed(hashCombine(keySeed(receiver.key), keySeed(sender.key))),
         bothStatic(placement.faceMotionGroup(receiver.key.face) == 0 &&
-                   placement.faceMotionGroup(sender.key.face) == 0) {}
+                   placement.faceMotionGroup(sender.key.face) == 0),
+        receiverSurface(h.timeRootOf(r)),
+        senderSurface(h.timeRootOf(s)) {}
   Polygon receiverAt(int k) const {
     return receiver.domain.mapOnto(placement.facePolygon(receiver.key.face, k));
   }
@@ -121,9 +124,38 @@ BfOracle::Unoccluded BfOracle::unoccludedOf(const Polygon& receiver, const Polyg
   return u;
 }
 
-BfOracle::FrameEstimate BfOracle::estimateAtFrame(const Pair& pair, const Polygon& receiver,
-                                                  const Polygon& sender, const Unoccluded& u,
-                                                  int frame, OracleWork& work) const {
+FrameSample BfOracle::sampleAt(const Pair& pair, int frame, StaticPlacement& placement,
+                               OracleWork& work) const {
+  const FrameSampleKey key{pair.receiverSurface, pair.senderSurface, uint32_t(frame)};
+  if (work.memo) {
+    if (const FrameSample* found = work.memo->find(key)) {
+      ++work.reusedSamples;
+      const FrameSample s = *found;
+      work.memo->add(key, s);  // for this link's own time children
+      return s;
+    }
+  }
+  FrameSample s;
+  if (pair.bothStatic) {
+    if (!placement.placed) {
+      placement.receiver = pair.receiverAt(frame);
+      placement.sender = pair.senderAt(frame);
+      placement.unoccluded = unoccludedOf(placement.receiver, placement.sender, work);
+      placement.placed = true;
+    }
+    s = estimateAtFrame(pair, placement.receiver, placement.sender, placement.unoccluded, frame,
+                        work);
+  } else {
+    const Polygon receiver = pair.receiverAt(frame), sender = pair.senderAt(frame);
+    s = estimateAtFrame(pair, receiver, sender, unoccludedOf(receiver, sender, work), frame, work);
+  }
+  if (work.memo) work.memo->add(key, s);
+  return s;
+}
+
+FrameSample BfOracle::estimateAtFrame(const Pair& pair, const Polygon& receiver,
+                                      const Polygon& sender, const Unoccluded& u, int frame,
+                                      OracleWork& work) const {
   const double unoccluded = u.formFactor, spread = u.spread;
   if (unoccluded <= 0 && spread <= 0) return {};
   const double v = visibleFraction(pair, receiver, sender, frame, work);
@@ -230,22 +262,9 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   LinkEstimate total;
   double lo = 1, hi = 0, sum = 0, unoccluded = 0;
   int samples = 0;
-  // Static polygons are placed, and their unoccluded form factor computed, once whatever the
-  // frames sampled.
-  Polygon receiverPolygon, senderPolygon;
-  Unoccluded u;
-  if (pair.bothStatic) {
-    receiverPolygon = pair.receiverAt(begin);
-    senderPolygon = pair.senderAt(begin);
-    u = unoccludedOf(receiverPolygon, senderPolygon, work);
-  }
+  StaticPlacement placement;
   const auto sample = [&](int k, double weight) {
-    if (!pair.bothStatic) {
-      receiverPolygon = pair.receiverAt(k);
-      senderPolygon = pair.senderAt(k);
-      u = unoccludedOf(receiverPolygon, senderPolygon, work);
-    }
-    const FrameEstimate e = estimateAtFrame(pair, receiverPolygon, senderPolygon, u, k, work);
+    const FrameSample e = sampleAt(pair, k, placement, work);
     sum += weight * e.formFactor;
     total.spaceError = std::max(total.spaceError, e.spaceError);
     lo = std::min(lo, e.formFactor);

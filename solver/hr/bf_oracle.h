@@ -42,19 +42,24 @@ class BfOracle : public Oracle {
                         OracleWork& work) const override;
 
  private:
-  struct FrameEstimate {
-    double formFactor = 0, spaceError = 0;
-    double unoccluded = 0;  // the form factor without visibility
-  };
   struct Pair;  // the two elements of a link, placed on demand
   // The form factor without visibility and its spread over the receiver: the same at every
   // frame for a static pair, so computed once for all its samples.
   struct Unoccluded {
     double formFactor = 0, spread = 0;
   };
+  // A static pair's polygons and Unoccluded, computed on the first frame not in the memo.
+  struct StaticPlacement {
+    bool placed = false;
+    Polygon receiver, sender;
+    Unoccluded unoccluded;
+  };
   Unoccluded unoccludedOf(const Polygon& receiver, const Polygon& sender, OracleWork& work) const;
-  FrameEstimate estimateAtFrame(const Pair& pair, const Polygon& receiver, const Polygon& sender,
-                                const Unoccluded& unoccluded, int frame, OracleWork& work) const;
+  // The estimate at a frame: the memo's when the round before made it, computed otherwise.
+  FrameSample sampleAt(const Pair& pair, int frame, StaticPlacement& placement,
+                       OracleWork& work) const;
+  FrameSample estimateAtFrame(const Pair& pair, const Polygon& receiver, const Polygon& sender,
+                              const Unoccluded& unoccluded, int frame, OracleWork& work) const;
   double visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                          int frame, OracleWork& work) const;
   // Calls visit(frame, weight) for each frame of [begin, end) at which to estimate the link,

@@ -20,7 +20,9 @@ constexpr int kGmresRestart = 8;
 // Oracle work accumulated per worker thread, summed when the loop is done.
 class WorkPerThread {
  public:
-  WorkPerThread() : work_(size_t(workerSlots())) {}
+  explicit WorkPerThread(FrameSampleMemo* memo) : work_(size_t(workerSlots())) {
+    for (OracleWork& w : work_) w.memo = memo;
+  }
   OracleWork& local() { return work_[size_t(workerIndex())]; }
   void addTo(OracleWork& total) const {
     for (const OracleWork& w : work_) total += w;
@@ -59,6 +61,7 @@ double HierarchicalSolver::thresholdFor(double brightest) const {
 }
 
 Link HierarchicalSolver::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const {
+  if (work.memo) work.memo->begin();
   const LinkEstimate e = oracle_->estimate(hierarchy_, receiver, sender, work);
   const double rho = maxComponent(reflectance_[hierarchy_.faceOf(receiver)]);
   // Only the error a split can still reduce counts: an element at the smallest area or a
@@ -66,8 +69,29 @@ Link HierarchicalSolver::makeLink(uint32_t receiver, uint32_t sender, OracleWork
   const bool canSpace = splittableInSpace(receiver) || splittableInSpace(sender);
   const bool canTime = hierarchy_[receiver].frameCount() > 1 || hierarchy_[sender].frameCount() > 1;
   const double space = canSpace ? e.spaceError : 0.0, time = canTime ? e.timeError : 0.0;
-  return {receiver, sender, float(e.formFactor),
-          Link::signedError(rho * std::max(space, time), time > space)};
+  const Link link{receiver, sender, float(e.formFactor),
+                  Link::signedError(rho * std::max(space, time), time > space)};
+  if (work.memo && resamplesItsFrames(link)) work.memo->keep();
+  return link;
+}
+
+bool HierarchicalSolver::resamplesItsFrames(const Link& link) const {
+  const Refinement plan = refinementOf(link);
+  return plan.element != kNoElement &&
+         (plan.split == Split::Time || hierarchy_[plan.element].split == Split::Time);
+}
+
+FrameSampleMemo* HierarchicalSolver::sampleMemo() {
+  if (hierarchy_.window().count() == 1) return nullptr;
+  frameSamples_.forWorkers();
+  return &frameSamples_;
+}
+
+void HierarchicalSolver::endEstimateRound() {
+  if (hierarchy_.window().count() == 1) return;
+  // At its largest now: the round before's samples and this round's.
+  peakSampleMemoBytes_ = std::max(peakSampleMemoBytes_, frameSamples_.bytes());
+  frameSamples_.nextRound();
 }
 
 void HierarchicalSolver::splitToOneFrameLeaves() {
@@ -113,11 +137,12 @@ void HierarchicalSolver::linkFaces() {
     }
   }
   std::vector<Link> candidates(pairs.size());
-  WorkPerThread work;
+  WorkPerThread work(sampleMemo());
   parallelFor(pairs.size(), [&](size_t i) {
     candidates[i] = makeLink(pairs[i].first, pairs[i].second, work.local());
   });
   work.addTo(work_);
+  endEstimateRound();
   for (const Link& l : candidates)
     if (l.carriesAnything()) links_.push_back(l);
 }
@@ -237,7 +262,7 @@ uint64_t HierarchicalSolver::refine() {
   for (uint32_t i = 0; i < links_.size(); ++i)
     if (asks_[i]) pending_.push_back(i);
   uint64_t refined = 0;
-  WorkPerThread work;
+  WorkPerThread work(sampleMemo());
   std::vector<uint32_t> childStart, holes;
   while (!pending_.empty()) {
     plans_.resize(pending_.size());
@@ -250,6 +275,10 @@ uint64_t HierarchicalSolver::refine() {
     // 4 links, whose estimates are the round's slow part.
     const uint64_t refining = uint64_t(std::count_if(
         plans_.begin(), plans_.end(), [](const Refinement& r) { return r.element != kNoElement; }));
+    // The memo only saves time: near the cap it goes first.
+    const uint64_t next =
+        bytes() + frameSamples_.bytes() + 4 * refining * (sizeof(Element) + sizeof(Link));
+    if (settings_.maxMemoryBytes != 0 && next > settings_.maxMemoryBytes / 2) frameSamples_.clear();
     enforceMemoryCap(settings_.maxMemoryBytes,
                      hierarchy_.bytes() + 4 * refining * sizeof(Element) +
                          (links_.size() + 4 * refining) * sizeof(Link),
@@ -279,6 +308,7 @@ uint64_t HierarchicalSolver::refine() {
       }
     });
     placeChildren(childStart, holes);
+    endEstimateRound();
     reportProgress();
   }
   fillHoles(holes);
@@ -658,6 +688,7 @@ void HierarchicalSolver::solve(const Progress& progress) {
     solved = change <= changeTarget(largestRadiosity());
     noteChange(change);
   }
+  frameSamples_.clear();
   timing_.visibility_s = double(work_.visibilityTicks) * secondsPerTick();
   timing_.formFactor_s = double(work_.formFactorTicks) * secondsPerTick();
   // PhaseTimes says why. The tick rate, measured over a millisecond, could take a near-zero
@@ -679,6 +710,7 @@ Counts HierarchicalSolver::counts() const {
   c.rays = work_.rays;
   c.formFactors = work_.formFactors;
   c.clearShafts = work_.clearShafts;
+  c.reusedSamples = work_.reusedSamples;
   c.iterations = iterations_;
   c.refinePasses = passes_;
   return c;

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "solver/hr/frame_sample_memo.h"
 #include "solver/hr/hierarchy.h"
 #include "solver/hr/link.h"
 #include "solver/hr/oracle.h"
@@ -39,6 +40,8 @@ class HierarchicalSolver {
   // Accounted bytes of the elements and links held now.
   uint64_t bytes() const;
   uint64_t peakBytes() const { return peakBytes_; }
+  // The peak bytes of the frame sample memo, which bytes() does not count.
+  uint64_t peakSampleMemoBytes() const { return peakSampleMemoBytes_; }
 
   // Area-weighted mean radiosity of every object at a frame of the window, from the leaves
   // whose time range holds the frame.
@@ -80,6 +83,13 @@ class HierarchicalSolver {
   bool senderTooCoarse(const Link& link) const;
   bool splittableInSpace(uint32_t e) const;
   Link makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const;
+  // Whether the link's refinement in the next round re-estimates the same pair of surfaces
+  // over parts of its life: a time split, or a push down to an element's time children.
+  bool resamplesItsFrames(const Link& link) const;
+  // The memo estimates use, sized for the worker threads now; none in a one-frame window.
+  FrameSampleMemo* sampleMemo();
+  // Ends a round of estimates: what its links will resample is kept for the next.
+  void endEstimateRound();
   // Splits the planned elements of pending_[j] serially, in order; returns the offsets in
   // childElements_ (and children_) of the elements that take each link over.
   void splitPlanned(std::vector<uint32_t>& childStart);
@@ -143,11 +153,12 @@ class HierarchicalSolver {
   std::vector<uint32_t> childElements_;
   std::vector<uint32_t> leaves_;  // of the partition, in element order, for GMRES
   OverlayCover overlayCover_;
+  FrameSampleMemo frameSamples_;  // used only where the window has more than one frame
   PhaseTimes timing_;
   OracleWork work_;
   uint64_t spaceSplits_ = 0, timeSplits_ = 0, pushdowns_ = 0, overlaySplits_ = 0;
   uint64_t iterations_ = 0, passes_ = 0;
-  uint64_t peakBytes_ = 0;
+  uint64_t peakBytes_ = 0, peakSampleMemoBytes_ = 0;
   bool converged_ = false;
   double lastChange_ = 0;
   Progress progress_;

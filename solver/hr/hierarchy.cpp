@@ -146,6 +146,14 @@ ElementLocation Hierarchy::locate(uint32_t e) const {
   return where;
 }
 
+uint32_t Hierarchy::timeRootOf(uint32_t e) const {
+  // An overlay's parent is split in time, but the overlay is a quadrant of it.
+  while (!elements_[e].isOverlay() && elements_[e].parent != kNoElement &&
+         elements_[elements_[e].parent].split == Split::Time)
+    e = elements_[e].parent;
+  return e;
+}
+
 ParamPolygon Hierarchy::domainOf(uint32_t e) const {
   return locate(e).domain;
 }

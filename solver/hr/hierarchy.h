@@ -51,6 +51,9 @@ class Hierarchy {
   ElementLocation locate(uint32_t e) const;
   ParamPolygon domainOf(uint32_t e) const;
   ElementKey keyOf(uint32_t e) const;
+  // The highest ancestor of e reached through time splits alone (e itself when its parent is
+  // not split in time): e and it cover the same piece of surface.
+  uint32_t timeRootOf(uint32_t e) const;
   // The element's world polygon at a frame of its time range.
   Polygon polygonAt(uint32_t e, int frame) const;
   // Area is invariant under rigid motion: computed exactly from the face's local vertices.

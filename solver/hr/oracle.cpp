@@ -11,6 +11,7 @@ OracleWork& OracleWork::operator+=(const OracleWork& o) {
   rays += o.rays;
   formFactors += o.formFactors;
   clearShafts += o.clearShafts;
+  reusedSamples += o.reusedSamples;
   visibilityTicks += o.visibilityTicks;
   formFactorTicks += o.formFactorTicks;
   return *this;

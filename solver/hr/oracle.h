@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/accel/visibility.h"
+#include "solver/hr/frame_sample_memo.h"
 #include "solver/hr/hierarchy.h"
 #include "solver/hr/settings.h"
 
@@ -24,11 +25,14 @@ struct LinkEstimate {
   double timeError = 0;
 };
 
-// Work done by estimates, accumulated per thread and summed.
+// Work done by estimates, accumulated per thread and summed; and where an estimate may find
+// the frames the round before sampled (none outside a solve, or in a one-frame window).
 struct OracleWork {
   uint64_t rays = 0, formFactors = 0;
   uint64_t clearShafts = 0;                           // visibility estimates that needed no ray
+  uint64_t reusedSamples = 0;                         // frame estimates found in the memo
   uint64_t visibilityTicks = 0, formFactorTicks = 0;  // CPU time, in ticks() (util/timer.h)
+  FrameSampleMemo* memo = nullptr;                    // not summed
   OracleWork& operator+=(const OracleWork& o);
 };
 

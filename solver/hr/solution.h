@@ -61,9 +61,10 @@ struct Counts {
   uint64_t elements = 0, links = 0, spaceSplits = 0, timeSplits = 0, pushdowns = 0;
   uint64_t overlaySplits = 0;  // groups of four overlays made (hr/overlays.h)
   uint64_t rays = 0, formFactors = 0;
-  uint64_t clearShafts = 0;   // visibility estimates no ray was needed for: nothing in the shaft
-  uint64_t iterations = 0;    // steps of gather and push-pull (GMRES applies one a product)
-  uint64_t refinePasses = 0;  // passes of refinement, each followed by solving
+  uint64_t clearShafts = 0;    // visibility estimates no ray was needed for: nothing in the shaft
+  uint64_t reusedSamples = 0;  // frame estimates the round before had made (hr/frame_sample_memo.h)
+  uint64_t iterations = 0;     // steps of gather and push-pull (GMRES applies one a product)
+  uint64_t refinePasses = 0;   // passes of refinement, each followed by solving
   Counts& operator+=(const Counts& o);
 };
 
@@ -79,6 +80,7 @@ void forEachField(Visit&& visit,
   visit("rays", c.rays...);
   visit("form_factors", c.formFactors...);
   visit("clear_shafts", c.clearShafts...);
+  visit("reused_samples", c.reusedSamples...);
   visit("iterations", c.iterations...);
   visit("refine_passes", c.refinePasses...);
 }
@@ -97,6 +99,9 @@ struct Solution {
   Counts counts;  // summed over frames in static mode
   // Accounted bytes of elements and links (the peak over frames in static mode).
   uint64_t hierarchyBytes = 0;
+  // The peak bytes of the per-frame estimates kept between refinement rounds
+  // (hr/frame_sample_memo.h): time saved for memory, beside the hierarchy's. 0 frame by frame.
+  uint64_t sampleMemoBytes = 0;
   uint64_t peakRssBytes = 0;
   std::string peakRssSource;  // where peakRssBytes was read (PeakRss::source)
   // Whether every solve converged before the iteration cap, and the largest last change

@@ -23,6 +23,7 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
   solution.timing = solver.timing();
   solution.counts = solver.counts();
   solution.hierarchyBytes = solver.peakBytes();
+  solution.sampleMemoBytes = solver.peakSampleMemoBytes();
   solution.converged = solver.converged();
   solution.lastChange = solver.lastChange();
   // Each frame from the leaves whose time range holds it.

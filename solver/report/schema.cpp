@@ -92,7 +92,8 @@ void to_json(nlohmann::json& j, const RadiosityDifference& d) {
 nlohmann::json memoryToJson(const Solution& solution) {
   return {{"peak_rss_bytes", solution.peakRssBytes},
           {"peak_rss_source", solution.peakRssSource},
-          {"hierarchy_bytes", solution.hierarchyBytes}};
+          {"hierarchy_bytes", solution.hierarchyBytes},
+          {"sample_memo_bytes", solution.sampleMemoBytes}};
 }
 
 SolverSettings readSettings(const JsonCursor& c) {
@@ -161,6 +162,8 @@ void readMemory(const JsonCursor& c, Solution& solution) {
   solution.peakRssBytes = c["peak_rss_bytes"].count();
   solution.peakRssSource = c["peak_rss_source"].string();
   solution.hierarchyBytes = c["hierarchy_bytes"].count();
+  // Reports before the memo have none.
+  if (const auto memo = c.find("sample_memo_bytes")) solution.sampleMemoBytes = memo->count();
 }
 
 std::vector<NamedValue> namedValues(const PhaseTimes& timing) {

@@ -1,0 +1,64 @@
+// The per-frame estimates of one refinement round, kept for the next. A link that a round
+// splits in time (or pushes down to time children) is replaced in the next round by links over
+// its halves, between the same pieces of surface: time children share their parent's
+// geometry, and shadow rays are seeded by the space keys alone, so an estimate at a frame the
+// parent sampled is the same number. Those are looked up instead of computed again, and kept
+// again for the link's own time children. On LIGHT (`bf`, eps 0.0005) that halves the form
+// factors (11.0M to 5.5M) and the shadow rays (186M to 97M), for a memo of at most 52 MB beside
+// a hierarchy of 45 MB (docs/oracles.md, "Frame samples reused between rounds").
+//
+// A hit returns what the estimate would compute, so the solution is the same with the memo
+// or without it, with any number of threads.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace strad {
+
+// What an estimate at one frame depends on: the pieces of surface of both elements, named by
+// their time roots (Hierarchy::timeRootOf), and the frame; not the elements' time ranges.
+struct FrameSampleKey {
+  uint32_t receiver = 0, sender = 0;
+  uint32_t frame = 0;
+  auto operator<=>(const FrameSampleKey&) const = default;
+};
+
+// An oracle's estimate of a link at one frame.
+struct FrameSample {
+  double formFactor = 0, spaceError = 0;
+  double unoccluded = 0;  // the form factor without visibility
+};
+
+class FrameSampleMemo {
+ public:
+  // Sizes the per-thread buffers for the worker slots now: before a loop that estimates.
+  void forWorkers();
+
+  // The sample kept in the round before, or null. Thread-safe during a round.
+  const FrameSample* find(const FrameSampleKey& key) const;
+
+  // The calling worker thread's estimate in progress: begin() forgets the samples of its last
+  // estimate, add() notes one, keep() saves them for the next round.
+  void begin();
+  void add(const FrameSampleKey& key, const FrameSample& sample);
+  void keep();
+
+  // Ends a round: what it kept is what find() sees in the next, and the rest is dropped.
+  void nextRound();
+  void clear();
+  uint64_t bytes() const;
+
+ private:
+  struct Entry {
+    FrameSampleKey key;
+    FrameSample sample;
+  };
+  struct PerThread {
+    std::vector<Entry> estimate, kept;
+  };
+  std::vector<PerThread> threads_;
+  std::vector<Entry> previous_;  // sorted by key
+};
+
+}  // namespace strad
