@@ -125,10 +125,12 @@ PhaseTimes readTiming(const JsonCursor& c) {
 
 Counts readCounts(const JsonCursor& c) {
   Counts counts;
-  // overlay_splits came after the first reports: one without it made none.
+  // overlay_splits and reused_samples came after the first reports: one without them made
+  // none.
   forEachField(
       [&c](const char* key, uint64_t& value) {
-        if (std::string_view(key) != "overlay_splits" || c.find(key)) read(c[key], value);
+        const std::string_view k(key);
+        if ((k != "overlay_splits" && k != "reused_samples") || c.find(key)) read(c[key], value);
       },
       counts);
   return counts;
