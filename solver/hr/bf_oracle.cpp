@@ -124,31 +124,27 @@ BfOracle::Unoccluded BfOracle::unoccludedOf(const Polygon& receiver, const Polyg
   return u;
 }
 
-FrameSample BfOracle::sampleAt(const Pair& pair, int frame, StaticPlacement& placement,
+FrameSample BfOracle::sampleAt(const Pair& pair, int frame, StaticPolygons& fixed,
                                OracleWork& work) const {
   const FrameSampleKey key{pair.receiverSurface, pair.senderSurface, uint32_t(frame)};
-  if (work.memo) {
-    if (const FrameSample* found = work.memo->find(key)) {
-      ++work.reusedSamples;
-      const FrameSample s = *found;
-      work.memo->add(key, s);  // for this link's own time children
-      return s;
-    }
-  }
+  const FrameSample* found = work.memo ? work.memo->find(key) : nullptr;
   FrameSample s;
-  if (pair.bothStatic) {
-    if (!placement.placed) {
-      placement.receiver = pair.receiverAt(frame);
-      placement.sender = pair.senderAt(frame);
-      placement.unoccluded = unoccludedOf(placement.receiver, placement.sender, work);
-      placement.placed = true;
+  if (found) {
+    ++work.reusedSamples;
+    s = *found;
+  } else if (pair.bothStatic) {
+    if (!fixed.placed) {
+      fixed.receiver = pair.receiverAt(frame);
+      fixed.sender = pair.senderAt(frame);
+      fixed.unoccluded = unoccludedOf(fixed.receiver, fixed.sender, work);
+      fixed.placed = true;
     }
-    s = estimateAtFrame(pair, placement.receiver, placement.sender, placement.unoccluded, frame,
-                        work);
+    s = estimateAtFrame(pair, fixed.receiver, fixed.sender, fixed.unoccluded, frame, work);
   } else {
     const Polygon receiver = pair.receiverAt(frame), sender = pair.senderAt(frame);
     s = estimateAtFrame(pair, receiver, sender, unoccludedOf(receiver, sender, work), frame, work);
   }
+  // Found or computed, for this link's own time children.
   if (work.memo) work.memo->add(key, s);
   return s;
 }
@@ -262,9 +258,9 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   LinkEstimate total;
   double lo = 1, hi = 0, sum = 0, unoccluded = 0;
   int samples = 0;
-  StaticPlacement placement;
+  StaticPolygons fixed;
   const auto sample = [&](int k, double weight) {
-    const FrameSample e = sampleAt(pair, k, placement, work);
+    const FrameSample e = sampleAt(pair, k, fixed, work);
     sum += weight * e.formFactor;
     total.spaceError = std::max(total.spaceError, e.spaceError);
     lo = std::min(lo, e.formFactor);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "solver/accel/occluders.h"
+#include "solver/hr/frame_sample_memo.h"
 #include "solver/hr/oracle.h"
 
 namespace strad {
@@ -49,15 +50,14 @@ class BfOracle : public Oracle {
     double formFactor = 0, spread = 0;
   };
   // A static pair's polygons and Unoccluded, computed on the first frame not in the memo.
-  struct StaticPlacement {
+  struct StaticPolygons {
     bool placed = false;
     Polygon receiver, sender;
     Unoccluded unoccluded;
   };
   Unoccluded unoccludedOf(const Polygon& receiver, const Polygon& sender, OracleWork& work) const;
   // The estimate at a frame: the memo's when the round before made it, computed otherwise.
-  FrameSample sampleAt(const Pair& pair, int frame, StaticPlacement& placement,
-                       OracleWork& work) const;
+  FrameSample sampleAt(const Pair& pair, int frame, StaticPolygons& fixed, OracleWork& work) const;
   FrameSample estimateAtFrame(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                               const Unoccluded& unoccluded, int frame, OracleWork& work) const;
   double visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,

@@ -4,7 +4,7 @@
 // geometry, and shadow rays are seeded by the space keys alone, so an estimate at a frame the
 // parent sampled is the same number. Those are looked up instead of computed again, and kept
 // again for the link's own time children. On LIGHT (`bf`, eps 0.0005) that halves the form
-// factors (11.0M to 5.5M) and the shadow rays (186M to 97M), for a memo of at most 52 MB beside
+// factors (11.0M to 5.5M) and the shadow rays (186M to 97M), for a memo of at most 48 MB beside
 // a hierarchy of 45 MB (docs/oracles.md, "Frame samples reused between rounds").
 //
 // A hit returns what the estimate would compute, so the solution is the same with the memo

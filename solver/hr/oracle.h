@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "solver/accel/visibility.h"
-#include "solver/hr/frame_sample_memo.h"
 #include "solver/hr/hierarchy.h"
 #include "solver/hr/settings.h"
 
 namespace strad {
+
+class FrameSampleMemo;  // hr/frame_sample_memo.h
 
 struct LinkEstimate {
   double formFactor = 0;  // F_{receiver <- sender}, as stored in Link
