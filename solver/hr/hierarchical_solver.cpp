@@ -81,14 +81,19 @@ bool HierarchicalSolver::resamplesItsFrames(const Link& link) const {
          (plan.split == Split::Time || hierarchy_[plan.element].split == Split::Time);
 }
 
+bool HierarchicalSolver::keepsFrameSamples() const {
+  // A one-frame window has no time children to find its samples.
+  return hierarchy_.window().count() > 1;
+}
+
 FrameSampleMemo* HierarchicalSolver::sampleMemo() {
-  if (hierarchy_.window().count() == 1) return nullptr;
+  if (!keepsFrameSamples()) return nullptr;
   frameSamples_.forWorkers();
   return &frameSamples_;
 }
 
 void HierarchicalSolver::endEstimateRound() {
-  if (hierarchy_.window().count() == 1) return;
+  if (!keepsFrameSamples()) return;
   // At its largest now: the round before's samples and this round's.
   peakSampleMemoBytes_ = std::max(peakSampleMemoBytes_, frameSamples_.bytes());
   frameSamples_.nextRound();

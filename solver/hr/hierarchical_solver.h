@@ -86,6 +86,9 @@ class HierarchicalSolver {
   // Whether the link's refinement in the next round re-estimates the same pair of surfaces
   // over parts of its life: a time split, or a push down to an element's time children.
   bool resamplesItsFrames(const Link& link) const;
+  // Whether estimates keep their frame samples for the next round: where the window has more
+  // than one frame.
+  bool keepsFrameSamples() const;
   // The memo estimates use, sized for the worker threads now; none in a one-frame window.
   FrameSampleMemo* sampleMemo();
   // Ends a round of estimates: what its links will resample is kept for the next.
@@ -153,7 +156,7 @@ class HierarchicalSolver {
   std::vector<uint32_t> childElements_;
   std::vector<uint32_t> leaves_;  // of the partition, in element order, for GMRES
   OverlayCover overlayCover_;
-  FrameSampleMemo frameSamples_;  // used only where the window has more than one frame
+  FrameSampleMemo frameSamples_;  // used only where keepsFrameSamples()
   PhaseTimes timing_;
   OracleWork work_;
   uint64_t spaceSplits_ = 0, timeSplits_ = 0, pushdowns_ = 0, overlaySplits_ = 0;
