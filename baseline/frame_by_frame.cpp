@@ -1,12 +1,14 @@
 #include "baseline/frame_by_frame.h"
 
+#include "baseline/solve_window.h"
+
 namespace strad {
 
 std::unique_ptr<HierarchicalSolver> solveOneFrame(const SolveSetup& setup, int frame,
                                                   const Progress& progress) {
-  auto solver = std::make_unique<HierarchicalSolver>(
-      setup.placement(), setup.oracle(), withDefaultEps(setup.settings(), kFrameByFrameEps),
-      FrameWindow{frame, frame + 1});
+  auto solver = std::make_unique<HierarchicalSolver>(setup.placement(), setup.oracle(),
+                                                     setup.settings(Mode::FrameByFrame),
+                                                     FrameWindow{frame, frame + 1});
   solver->solve(progress);
   return solver;
 }
@@ -14,25 +16,13 @@ std::unique_ptr<HierarchicalSolver> solveOneFrame(const SolveSetup& setup, int f
 Solution solveFrameByFrame(const SolveSetup& setup, const Progress& progress,
                            const SolutionObserver& observer) {
   const auto start = Clock::now();
-  Solution solution = emptySolution("static", setup.placement(),
-                                    withDefaultEps(setup.settings(), kFrameByFrameEps));
-  const int frames = setup.frames();
-  for (int k = 0; k < frames; ++k) {
-    const auto solver = solveOneFrame(setup, k, [&](const ProgressReport& inFrame) {
-      if (!progress) return;
-      ProgressReport report = inFrame;
-      report.frameBegin = k;
-      report.frameEnd = k + 1;
-      report.frames = frames;
-      progress(report);
-    });
-    solution.timing += solver->timing();
-    solution.counts += solver->counts();
-    solution.hierarchyBytes = std::max(solution.hierarchyBytes, solver->peakBytes());
-    solution.addFrame(solver->objectRadiosity(k));
-    solution.converged = solution.converged && solver->converged();
-    solution.lastChange = std::max(solution.lastChange, solver->lastChange());
-    if (observer) observer(*solver, FrameWindow{k, k + 1});
+  Solution solution =
+      emptySolution(Mode::FrameByFrame, setup.placement(), setup.settings(Mode::FrameByFrame));
+  for (int k = 0; k < setup.frames(); ++k) {
+    const FrameWindow frame{k, k + 1};
+    const auto solver = solveOneFrame(setup, k, progressOfWindow(progress, frame, setup.frames()));
+    addWindow(solution, *solver, frame);
+    if (observer) observer(*solver, frame);
   }
   // One visibility structure answers every frame: building it is part of the cost.
   solution.timing.total_s = setup.buildSeconds() + secondsSince(start);

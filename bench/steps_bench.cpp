@@ -21,8 +21,9 @@ HierarchicalSolver& solved(const std::string& file, bool spacetime) {
   if (!solver) {
     const SolveSetup& setup = benchScene(file).setup;
     const FrameWindow window = spacetime ? FrameWindow{0, setup.frames()} : FrameWindow{37, 38};
+    // Frame by frame's eps in both windows: the steps are timed on hierarchies refined alike.
     solver = std::make_unique<HierarchicalSolver>(setup.placement(), setup.oracle(),
-                                                  setup.settings(), window);
+                                                  setup.settings(Mode::FrameByFrame), window);
     solver->solve();
   }
   return *solver;

@@ -2,13 +2,10 @@
 // default eps unless --eps gives one for both, one report with both solutions and their
 // comparison (SPEC sections 2 and 3).
 
-#include "baseline/frame_by_frame.h"
 #include "cli/commands.h"
-#include "cli/progress_bar.h"
+#include "cli/judged_solve.h"
 #include "cli/solver_options.h"
 #include "solver/analysis/evaluation_grid.h"
-#include "solver/hr/space_time_solve.h"
-#include "solver/report/resource_usage.h"
 
 namespace strad {
 
@@ -24,19 +21,9 @@ nlohmann::json benchBothModes(const Scene& scene, const SolverSettings& settings
   const EvaluationGrid grid(scene, kGridPointsPerSide);
   const SolveSetup setup(scene, settings);
   std::vector<std::vector<Rgb>> staticGrid, spacetimeGrid;
-  Solution staticSolution, spacetimeSolution;
-  {
-    ProgressBar bar;
-    staticSolution = solveFrameByFrame(setup, bar.callback(), grid.sampler(&staticGrid));
-  }
-  recordPeakRss(staticSolution);
-  warnIfNotConverged(staticSolution, context.scenePath);
-  {
-    ProgressBar bar;
-    spacetimeSolution = solveSpaceTime(setup, bar.callback(), grid.sampler(&spacetimeGrid));
-  }
-  recordPeakRss(spacetimeSolution);
-  warnIfNotConverged(spacetimeSolution, context.scenePath);
+  const Solution staticSolution = solveInMode(setup, Mode::FrameByFrame, grid.sampler(&staticGrid));
+  const Solution spacetimeSolution =
+      solveInMode(setup, Mode::SpaceTime, grid.sampler(&spacetimeGrid));
   return makeBenchReport(staticSolution, spacetimeSolution,
                          grid.relativeRms(staticGrid, spacetimeGrid),
                          grid.relativeRms(staticGrid, spacetimeGrid, false), scene, context);

@@ -1,19 +1,16 @@
 #include "cli/judged_solve.h"
 
-#include "baseline/frame_by_frame.h"
+#include "baseline/solve.h"
 #include "cli/progress_bar.h"
-#include "solver/hr/space_time_solve.h"
 #include "solver/report/resource_usage.h"
 
 namespace strad {
 
-Solution solveInMode(const SolveSetup& setup, const std::string& mode,
-                     const SolutionObserver& observer) {
+Solution solveInMode(const SolveSetup& setup, Mode mode, const SolutionObserver& observer) {
   Solution solution;
   {
     ProgressBar bar;
-    solution = mode == "spacetime" ? solveSpaceTime(setup, bar.callback(), observer)
-                                   : solveFrameByFrame(setup, bar.callback(), observer);
+    solution = solve(setup, mode, bar.callback(), observer);
   }
   recordPeakRss(solution);
   warnIfNotConverged(solution, setup.scene().name);
@@ -26,8 +23,7 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene)
       grid(EvaluationGrid::withSpacing(scene, reference.gridSpacing)),
       summary(referenceSummaryToJson(reference, path)) {}
 
-JudgedSolution solveJudged(const SolveSetup& setup, const std::string& mode,
-                           const LoadedReference& reference) {
+JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {
   GridFrameSampler sampler(reference.grid, reference.reference.samples.frames);
   JudgedSolution judged;
   judged.solution =

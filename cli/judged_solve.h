@@ -10,10 +10,10 @@
 
 namespace strad {
 
-// Solves in `mode` ("static" or "spacetime") with a progress bar on a terminal; the observer
-// hears each converged hierarchy. The solution's peak RSS is recorded.
-Solution solveInMode(const SolveSetup& setup, const std::string& mode,
-                     const SolutionObserver& observer = {});
+// The solve sequence every solving command runs: solves in `mode` with a progress bar on a
+// terminal (the observer hears each converged hierarchy), records the peak RSS and warns when
+// the solve did not converge.
+Solution solveInMode(const SolveSetup& setup, Mode mode, const SolutionObserver& observer = {});
 
 // A reference file read for `scene` (InputError naming the file when it is not one of it),
 // with the grid it was sampled on and the summary reports carry.
@@ -34,7 +34,6 @@ struct JudgedSolution {
   double evaluationSeconds = 0;
 };
 
-JudgedSolution solveJudged(const SolveSetup& setup, const std::string& mode,
-                           const LoadedReference& reference);
+JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference);
 
 }  // namespace strad

@@ -4,13 +4,11 @@
 
 #include <chrono>
 
-#include "baseline/frame_by_frame.h"
 #include "cli/commands.h"
-#include "cli/progress_bar.h"
+#include "cli/judged_solve.h"
 #include "cli/solver_options.h"
 #include "solver/analysis/link_lifetimes.h"
 #include "solver/report/lifetimes_report.h"
-#include "solver/report/resource_usage.h"
 
 namespace strad {
 
@@ -29,22 +27,15 @@ nlohmann::json measureLinkLifetimes(const Scene& scene, const SolverSettings& se
     analyses.emplace_back(scene.animation.frames, threshold);
   std::chrono::steady_clock::duration analysisTime{};
   const SolveSetup setup(scene, settings);
-  Solution solution;
-  {
-    ProgressBar progressBar;
-    solution = solveFrameByFrame(setup, progressBar.callback(),
-                                 [&](const HierarchicalSolver& solver, FrameWindow) {
-                                   const auto start = std::chrono::steady_clock::now();
-                                   const std::vector<FrameLink> links = frameLinksOf(scene, solver);
-                                   for (LinkLifetimeAnalysis& analysis : analyses)
-                                     analysis.addFrame(links);
-                                   analysisTime += std::chrono::steady_clock::now() - start;
-                                 });
-  }
+  const Solution solution =
+      solveInMode(setup, Mode::FrameByFrame, [&](const HierarchicalSolver& solver, FrameWindow) {
+        const auto start = std::chrono::steady_clock::now();
+        const std::vector<FrameLink> links = frameLinksOf(scene, solver);
+        for (LinkLifetimeAnalysis& analysis : analyses) analysis.addFrame(links);
+        analysisTime += std::chrono::steady_clock::now() - start;
+      });
   std::vector<LinkLifetimes> lifetimes;
   for (LinkLifetimeAnalysis& analysis : analyses) lifetimes.push_back(analysis.finish());
-  recordPeakRss(solution);
-  warnIfNotConverged(solution, context.scenePath);
 
   nlohmann::json report = makeSolveReport(solution, scene, context);
   report["mode"] = "lifetimes";

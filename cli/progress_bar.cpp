@@ -44,7 +44,7 @@ void warnIfNotConverged(const Solution& solution, const std::string& what) {
                "warning: %s: the %s solve stopped at --max-iterations %d before converging "
                "(its last step changed the radiosity by %.2g of the largest); the report says "
                "\"converged\": false\n",
-               what.c_str(), solution.mode.c_str(), solution.settings.maxIterations,
+               what.c_str(), modeName(solution.mode), solution.settings.maxIterations,
                solution.lastChange);
 }
 

@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "baseline/frame_by_frame.h"
+#include "baseline/solve.h"
 #include "cli/commands.h"
 #include "cli/solver_options.h"
-#include "solver/hr/space_time_solve.h"
 #include "solver/render/image.h"
 #include "solver/render/pinhole_camera.h"
 #include "solver/render/renderer.h"
@@ -48,7 +47,8 @@ std::string framePath(std::string destination, int frame) {
 }  // namespace
 
 int runRenderCommand(const Arguments& arguments) {
-  std::string scenePath, mode, destination;
+  std::string scenePath, destination;
+  std::optional<Mode> mode;
   std::vector<int> frames;
   float exposure = 1.0f, differenceScale = 4.0f;
   bool sideBySide = false;
@@ -114,9 +114,9 @@ int runRenderCommand(const Arguments& arguments) {
                         });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
-  if (sideBySide && !mode.empty())
+  if (sideBySide && mode)
     throw InputError("--mode", "not with --side-by-side, which renders both modes");
-  if (!sideBySide && mode.empty())
+  if (!sideBySide && !mode)
     throw InputError("--mode", "missing (static or spacetime, or --side-by-side)");
   if (frames.empty()) throw InputError("--frame", "missing (the frame to render)");
   if (destination.empty()) throw InputError("--out", "missing (the PNG to write)");
@@ -161,7 +161,7 @@ int runRenderCommand(const Arguments& arguments) {
       writePng(toneMap(image, exposure), framePath(destination, frame));
     }
   };
-  if (sideBySide || mode == "spacetime")
+  if (sideBySide || mode == Mode::SpaceTime)
     solveSpaceTime(setup, {},
                    [&](const HierarchicalSolver& solver, FrameWindow) { renderFrames(&solver); });
   else

@@ -9,7 +9,8 @@
 namespace strad {
 
 int runSolveCommand(const Arguments& arguments) {
-  std::string scenePath, mode, destination = "-", referencePath;
+  std::string scenePath, destination = "-", referencePath;
+  std::optional<Mode> mode;
   SolverSettings settings;
   CommandLine commandLine(
       "solve SCENE --mode static|spacetime [--report FILE] [--reference FILE] [options]",
@@ -26,18 +27,18 @@ int runSolveCommand(const Arguments& arguments) {
                      "against it at its frames and add \"accuracy\" to the report");
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
-  if (mode.empty()) throw InputError("--mode", "missing (static or spacetime)");
+  if (!mode) throw InputError("--mode", "missing (static or spacetime)");
   if (!referencePath.empty()) refuseInputAsReport(destination, {referencePath});
   solveAndReport(scenePath, settings, destination,
                  [&](const Scene& scene, const ReportContext& context) {
                    if (referencePath.empty()) {
                      const SolveSetup setup(scene, settings);
-                     return makeSolveReport(solveInMode(setup, mode), scene, context);
+                     return makeSolveReport(solveInMode(setup, *mode), scene, context);
                    }
                    // Read before solving: a bad reference must not cost a solve.
                    const LoadedReference reference(referencePath, scene);
                    const SolveSetup setup(scene, settings);
-                   const JudgedSolution judged = solveJudged(setup, mode, reference);
+                   const JudgedSolution judged = solveJudged(setup, *mode, reference);
                    nlohmann::json report = makeSolveReport(judged.solution, scene, context);
                    report["accuracy"] =
                        accuracyToJson(judged.accuracy, reference.summary, judged.evaluationSeconds);

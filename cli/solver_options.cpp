@@ -37,9 +37,11 @@ std::string epsDefaultHelp() {
 
 void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
   const std::string defaultEps = settings->eps ? formatNumber(*settings->eps) : epsDefaultHelp();
-  commandLine.addOption(
-      "--eps", "X", epsHelp() + " (>= 0; default " + defaultEps + ")",
-      [settings](const std::string& v) { settings->eps = parseNonNegativeNumber("--eps", v); });
+  commandLine.addOption("--eps", "X", epsHelp() + " (>= 0; default " + defaultEps + ")",
+                        [settings](const std::string& v) {
+                          settings->eps = parseNonNegativeNumber("--eps", v);
+                          settings->given->insert("eps");
+                        });
   // Either form of the smallest area, not both.
   const auto areaFlag = std::make_shared<std::string>();
   const auto oneAreaFlag = [areaFlag](const std::string& flag) {
@@ -52,6 +54,7 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
                         [settings, oneAreaFlag](const std::string& v) {
                           oneAreaFlag("--min-area");
                           settings->minArea = parsePositiveNumber("--min-area", v);
+                          settings->given->insert("min_area");
                         });
   commandLine.addOption(
       "--min-area-fraction", "F",
@@ -61,6 +64,7 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
       [settings, oneAreaFlag](const std::string& v) {
         oneAreaFlag("--min-area-fraction");
         settings->minAreaFraction = parsePositiveNumber("--min-area-fraction", v);
+        settings->given->insert("min_area_fraction");
         if (settings->minAreaFraction >= 1)
           throw InputError("--min-area-fraction", "must be < 1, got " + v);
       });
@@ -69,6 +73,7 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
       "refinement oracle (one of: " + oracleNames() + "; default " + settings->oracle + ")",
       [settings](const std::string& v) {
         settings->oracle = parseChoice("--oracle", v, knownOracleNames());
+        settings->given->insert("oracle");
       });
 }
 
@@ -88,7 +93,10 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
       "worker threads, 0 for all cores; every count gives the same numbers, only the time "
       "changes (default " +
           std::to_string(settings->threads) + ")",
-      [settings](const std::string& v) { settings->threads = parseInteger("--threads", v, 0); });
+      [settings](const std::string& v) {
+        settings->threads = parseInteger("--threads", v, 0);
+        settings->given->insert("threads");
+      });
   commandLine.addOption("--tolerance", "X",
                         "converged, in an iteration that refined nothing, when the radiosity "
                         "change still to come (the last change, or the tail of the geometric "
@@ -97,12 +105,14 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
                             formatNumber(settings->tolerance) + ")",
                         [settings](const std::string& v) {
                           settings->tolerance = parsePositiveNumber("--tolerance", v);
+                          settings->given->insert("tolerance");
                         });
   commandLine.addOption("--max-iterations", "N",
                         "stop after N iterations even if not converged (>= 1; default " +
                             std::to_string(settings->maxIterations) + ")",
                         [settings](const std::string& v) {
                           settings->maxIterations = parseInteger("--max-iterations", v, 1);
+                          settings->given->insert("max_iterations");
                         });
   commandLine.addOption(
       "--rays", "N",
@@ -111,6 +121,7 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
           ")",
       [settings](const std::string& v) {
         settings->raysPerLink = parseInteger("--rays", v, 1, kMaxRaysPerLink);
+        settings->given->insert("rays_per_link");
       });
   commandLine.addOption("--quadrature-order", "N",
                         "receiver points per side for a link's form factor (1 to " +
@@ -119,15 +130,18 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
                         [settings](const std::string& v) {
                           settings->quadratureOrder =
                               parseInteger("--quadrature-order", v, 1, kMaxQuadratureOrder);
+                          settings->given->insert("quadrature_order");
                         });
 }
 
-void addModeOption(CommandLine& commandLine, std::string* mode) {
+void addModeOption(CommandLine& commandLine, std::optional<Mode>* mode) {
   commandLine.addOption("--mode", "MODE",
                         "static (frame by frame) or spacetime (one space-time hierarchy)",
-                        [mode](const std::string& v) {
-                          *mode = parseChoice("--mode", v, {"static", "spacetime"});
-                        });
+                        [mode](const std::string& v) { *mode = parseMode("--mode", v); });
+}
+
+Mode parseMode(const std::string& flag, const std::string& text) {
+  return *modeNamed(parseChoice(flag, text, modeNames()));
 }
 
 void solveAndReport(const std::string& scenePath, const SolverSettings& settings,

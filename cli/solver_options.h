@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,10 @@ std::string epsHelp();
 std::string epsDefaultHelp();
 std::string oracleNames();  // "bf, bf-uniform"
 
+// The mode named `text`, or InputError(flag, ...) listing the modes.
+Mode parseMode(const std::string& flag, const std::string& text);
 // Adds --mode static|spacetime.
-void addModeOption(CommandLine& commandLine, std::string* mode);
+void addModeOption(CommandLine& commandLine, std::optional<Mode>* mode);
 
 // Adds --reference FILE, a strad-reference/1 file, described by `help`.
 void addReferenceOption(CommandLine& commandLine, std::string* path, const std::string& help);

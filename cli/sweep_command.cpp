@@ -18,7 +18,8 @@ namespace {
 
 struct SweepPlan {
   std::string referencePath;
-  std::optional<std::vector<std::string>> modes, oracles, collect;
+  std::optional<std::vector<Mode>> modes;
+  std::optional<std::vector<std::string>> oracles, collect;
   std::optional<std::vector<double>> eps, minAreas;
   std::vector<double> errorLevels = {0.05, 0.10};
   SolverSettings settings;  // the values of the flags that are not swept
@@ -32,8 +33,7 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
       plan.eps ? std::vector<std::optional<double>>(plan.eps->begin(), plan.eps->end())
                : std::vector<std::optional<double>>{std::nullopt};
   std::vector<SweepRun> runs;
-  for (const std::string& mode :
-       plan.modes.value_or(std::vector<std::string>{"static", "spacetime"}))
+  for (Mode mode : plan.modes.value_or(std::vector<Mode>(kModes.begin(), kModes.end())))
     for (const std::optional<double>& eps : epsList)
       for (double minArea : plan.minAreas.value_or(std::vector<double>{defaults.minArea}))
         for (const std::string& oracle :
@@ -42,6 +42,10 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
           settings.eps = eps;
           settings.minArea = minArea;
           settings.oracle = oracle;
+          // A swept setting is given, a list or not.
+          if (plan.eps) settings.given->insert("eps");
+          if (plan.minAreas) settings.given->insert("min_area");
+          if (plan.oracles) settings.given->insert("oracle");
           const SolveSetup setup(scene, settings);
           JudgedSolution judged = solveJudged(setup, mode, reference);
           runs.push_back({std::move(judged.solution), judged.accuracy});
@@ -56,9 +60,9 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
   const JsonCursor c = document.root();
   if (c["scene_hash"].string() != scene.contentHash)
     c["scene_hash"].fail("is not the scene's (" + scene.contentHash + "): a run of another scene");
-  const std::string mode = c["mode"].string();
-  if (mode != "static" && mode != "spacetime")
-    c["mode"].fail("is \"" + mode + "\"; a sweep collects solve reports (static or spacetime)");
+  if (!modeNamed(c["mode"].string()))
+    c["mode"].fail("is \"" + c["mode"].string() +
+                   "\"; a sweep collects solve reports (static or spacetime)");
   const JsonCursor accuracy = c["accuracy"];
   const JsonCursor judgedBy = accuracy["reference"];
   if (resultSettingsKey(readSettings(judgedBy["settings"])) !=
@@ -91,12 +95,9 @@ int runSweepCommand(const Arguments& arguments) {
   addReferenceOption(commandLine, &plan.referencePath,
                      "the strad-reference/1 file of SCENE (required)");
   const auto text = [](const std::string&, const std::string& item) { return item; };
-  commandLine.addOption("--modes", "LIST", "static, spacetime or both (default static,spacetime)",
-                        [&](const std::string& v) {
-                          plan.modes = parseList("--modes", v, [](auto& flag, auto& item) {
-                            return parseChoice(flag, item, {"static", "spacetime"});
-                          });
-                        });
+  commandLine.addOption(
+      "--modes", "LIST", "static, spacetime or both (default static,spacetime)",
+      [&](const std::string& v) { plan.modes = parseList("--modes", v, parseMode); });
   commandLine.addOption(
       "--eps", "LIST",
       epsHelp() + "; the values to sweep, each >= 0 (default " + epsDefaultHelp() + ")",

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "baseline/frame_by_frame.h"
-#include "solver/hr/space_time_solve.h"
+#include "baseline/solve.h"
 #include "tests/support.h"
 
 using namespace strad;
@@ -70,10 +70,6 @@ double toleranceFor(const AnalyticCase& c, const Scene& scene) {
          kRowSumError * rho / (1 - rho);
 }
 
-Solution solveIn(const std::string& mode, const SolveSetup& setup) {
-  return mode == "static" ? solveFrameByFrame(setup) : solveSpaceTime(setup);
-}
-
 // The case of `scene` solved in both modes with every oracle, checked at every frame it holds.
 void checkAnalyticCase(const std::string& sceneName) {
   const auto& cases = analyticCases();
@@ -82,14 +78,14 @@ void checkAnalyticCase(const std::string& sceneName) {
   REQUIRE(c != cases.end());
   const Scene scene = test::analyticScene(c->scene);
   const double tolerance = toleranceFor(*c, scene);
-  for (const char* mode : {"static", "spacetime"})
+  for (Mode mode : kModes)
     for (const std::string& oracle : knownOracleNames()) {
       SolverSettings settings;
       settings.eps = c->eps;
       settings.minArea = c->minArea;
       settings.oracle = oracle;
       const SolveSetup setup(scene, settings);
-      const Solution solution = solveIn(mode, setup);
+      const Solution solution = solve(setup, mode);
       for (const ObjectRadiosity& o : solution.objects) {
         if (std::find(c->objects.begin(), c->objects.end(), o.name) == c->objects.end()) continue;
         for (int k = 0; k < solution.frames; ++k) {

@@ -42,7 +42,7 @@ json syntheticSolveReport() {
 
 json syntheticBenchReport(double maxRelRms) {
   strad::Solution spacetime = strad::test::sampleSolution();
-  spacetime.mode = "spacetime";
+  spacetime.mode = strad::Mode::SpaceTime;
   const strad::RadiosityDifference error =
       strad::RadiosityDifference::of({maxRelRms / 2, maxRelRms});
   return strad::makeBenchReport(strad::test::sampleSolution(), spacetime, error, error,

@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "baseline/frame_by_frame.h"
+#include "baseline/space_time.h"
 #include "solver/analysis/evaluation_grid.h"
 #include "solver/analysis/radiosity_lookup.h"
-#include "solver/hr/space_time_solve.h"
 #include "solver/scene/scene_builder.h"
 #include "solver/util/error.h"
 #include "tests/support.h"

@@ -109,7 +109,7 @@ TEST_CASE("forced to one-frame leaves, overlays give pushdown's solution", "[ove
     SolverSettings settings;
     settings.oracle = policy == 0 ? "bf" : "bf-overlay";
     const SolveSetup setup(scene, settings);
-    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(),
+    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(Mode::FrameByFrame),
                               {0, setup.frames()});
     solver.splitToOneFrameLeaves();
     solver.solve();

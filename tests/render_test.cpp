@@ -255,7 +255,8 @@ TEST_CASE("render: a space-time hierarchy at each frame, the receiver moving", "
   settings.eps = 0.002;
   const Scene scene = builder.build();
   const SolveSetup setup(scene, settings);
-  HierarchicalSolver solver(setup.placement(), setup.oracle(), settings, FrameWindow{0, 4});
+  HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(Mode::SpaceTime),
+                            FrameWindow{0, 4});
   solver.solve();
   std::set<float> allValues;
   for (int frame = 0; frame < 4; ++frame) {

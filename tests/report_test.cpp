@@ -192,7 +192,7 @@ TEST_CASE("the difference of object means, area-weighted, per frame", "[report]"
 TEST_CASE("a bench report holds both solutions and their comparison", "[report]") {
   Solution staticSolution = sampleSolution();
   Solution spacetimeSolution = sampleSolution();
-  spacetimeSolution.mode = "spacetime";
+  spacetimeSolution.mode = Mode::SpaceTime;
   spacetimeSolution.timing.total_s = 0.5;
   spacetimeSolution.peakRssBytes = 1 << 23;
   spacetimeSolution.objects[1].perFrame[0] = Rgb(1.1f);

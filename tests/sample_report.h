@@ -8,7 +8,7 @@ namespace strad::test {
 
 inline Solution sampleSolution() {
   Solution s;
-  s.mode = "static";
+  s.mode = Mode::FrameByFrame;
   s.frames = 2;
   s.settings.eps = 0.05;
   s.settings.minArea = 0.004;  // as a solve records it, resolved for its scene

@@ -2,11 +2,12 @@
 // it is the frame-by-frame solution; with nothing moving it is the static solution; a transient
 // blocker splits time around its frames only; the moving-block furnace and energy balance hold
 // at every frame.
+#include "baseline/space_time.h"
+
 #include <catch2/catch.hpp>
 
 #include "baseline/frame_by_frame.h"
 #include "solver/hr/oracle.h"
-#include "solver/hr/space_time_solve.h"
 #include "solver/scene/scene_builder.h"
 #include "tests/support.h"
 
@@ -37,7 +38,8 @@ TEST_CASE("split to one-frame leaves, space-time is frame by frame", "[spacetime
   settings.tolerance = 1e-9;
   const SolveSetup setup(scene, settings);
   const Solution frames = solveFrameByFrame(setup);
-  HierarchicalSolver spacetime(setup.placement(), setup.oracle(), settings, {0, setup.frames()});
+  HierarchicalSolver spacetime(setup.placement(), setup.oracle(),
+                               setup.settings(Mode::FrameByFrame), {0, setup.frames()});
   spacetime.splitToOneFrameLeaves();
   spacetime.solve();
   for (int k = 0; k < setup.frames(); ++k) {
@@ -75,7 +77,7 @@ TEST_CASE("a transient blocker splits time around its frames only", "[spacetime]
     settings.minArea = 0.004;
     settings.oracle = oracle;
     const SolveSetup setup(scene, settings);
-    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(),
+    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(Mode::FrameByFrame),
                               {0, setup.frames()});
     solver.solve();
     if (settings.oracle == "bf-overlay") CHECK(solver.counts().overlaySplits > 0);

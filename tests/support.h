@@ -10,7 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "solver/hr/mode.h"
 #include "solver/scene/scene_loader.h"
+
+namespace strad {
+
+// For Catch2's messages: a mode by its contract name.
+inline std::ostream& operator<<(std::ostream& out, Mode mode) {
+  return out << modeName(mode);
+}
+
+}  // namespace strad
 
 namespace strad::test {
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/report/reference_report.h"
+#include "solver/scene/placement.h"
 #include "tests/sample_report.h"
 #include "tests/support.h"
 
@@ -43,10 +44,11 @@ Reference handMadeReference(const Scene& scene) {
 }
 
 // A run of blocker-passing, at the default settings as a solve of it resolves them but eps.
-SweepRun run(const std::string& mode, double eps, double seconds, double error) {
+SweepRun run(Mode mode, double eps, double seconds, double error) {
   SweepRun r;
   r.solution.mode = mode;
-  r.solution.settings = resolvedFor(SolverSettings{}, test::analyticScene("blocker-passing"));
+  const Scene scene = test::analyticScene("blocker-passing");
+  r.solution.settings = resolveSettings(SolverSettings{}, mode, Placement(scene));
   r.solution.settings.eps = eps;
   r.solution.settings.threads = 1;
   r.solution.timing.total_s = seconds;
@@ -88,9 +90,9 @@ TEST_CASE("a sweep reads back as written, with its fronts and levels", "[referen
   // Static t = 2 / e and space-time t = 0.5 / e: 4x at every error both reach; the default
   // static run (eps 0.001) is at 10 %. The last space-time run is dominated.
   const std::vector<SweepRun> runs = {
-      run("static", 0.001, 20, 0.1),        run("static", 0.0005, 40, 0.05),
-      run("static", 0.002, 10, 0.2),        run("spacetime", 0.001, 5, 0.1),
-      run("spacetime", 0.0005, 12.5, 0.04), run("spacetime", 0.0002, 13, 0.3)};
+      run(Mode::FrameByFrame, 0.001, 20, 0.1),  run(Mode::FrameByFrame, 0.0005, 40, 0.05),
+      run(Mode::FrameByFrame, 0.002, 10, 0.2),  run(Mode::SpaceTime, 0.001, 5, 0.1),
+      run(Mode::SpaceTime, 0.0005, 12.5, 0.04), run(Mode::SpaceTime, 0.0002, 13, 0.3)};
   const auto path = dir / "sweep.json";
   writeReport(makeSweepReport(runs, referenceSummaryToJson(reference, "ref.json"),
                               {0.05, 0.07, 0.15}, scene, test::sampleContext()),
@@ -133,9 +135,9 @@ TEST_CASE("each space-time oracle's equal-error speedup is read off its own fron
   const Scene scene = test::analyticScene("blocker-passing");
   // Static t = 2 / e; oracle "a" t = 0.5 / e (4x), oracle "b" t = 1 / e (2x).
   std::vector<SweepRun> runs = {
-      run("static", 0.001, 20, 0.1),    run("static", 0.0005, 40, 0.05),
-      run("spacetime", 0.001, 5, 0.1),  run("spacetime", 0.0005, 10, 0.05),
-      run("spacetime", 0.001, 10, 0.1), run("spacetime", 0.0005, 20, 0.05)};
+      run(Mode::FrameByFrame, 0.001, 20, 0.1), run(Mode::FrameByFrame, 0.0005, 40, 0.05),
+      run(Mode::SpaceTime, 0.001, 5, 0.1),     run(Mode::SpaceTime, 0.0005, 10, 0.05),
+      run(Mode::SpaceTime, 0.001, 10, 0.1),    run(Mode::SpaceTime, 0.0005, 20, 0.05)};
   for (size_t i = 2; i < runs.size(); ++i) runs[i].solution.settings.oracle = i < 4 ? "a" : "b";
   const nlohmann::json reference = referenceSummaryToJson(handMadeReference(scene), "ref.json");
   const nlohmann::json sweep =
@@ -177,9 +179,10 @@ TEST_CASE("strad compare of sweeps: exit 1 when a speedup drops or an error grow
   const nlohmann::json reference =
       referenceSummaryToJson(handMadeReference(scene), "reference.json");
   const auto sweepWith = [&](double spacetimeSeconds, double staticError) {
-    const std::vector<SweepRun> runs = {
-        run("static", 0.001, 20, staticError), run("static", 0.0005, 40, 0.05),
-        run("spacetime", 0.001, spacetimeSeconds, 0.1), run("spacetime", 0.0005, 12.5, 0.04)};
+    const std::vector<SweepRun> runs = {run(Mode::FrameByFrame, 0.001, 20, staticError),
+                                        run(Mode::FrameByFrame, 0.0005, 40, 0.05),
+                                        run(Mode::SpaceTime, 0.001, spacetimeSeconds, 0.1),
+                                        run(Mode::SpaceTime, 0.0005, 12.5, 0.04)};
     return makeSweepReport(runs, reference, {0.05}, scene, test::sampleContext());
   };
   const auto base = dir / "base.json", current = dir / "new.json";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "solver/hr/overlays.h"
 #include "solver/util/gmres.h"
@@ -36,10 +37,8 @@ class WorkPerThread {
 
 HierarchicalSolver::HierarchicalSolver(const Placement& placement, const Oracle& oracle,
                                        const SolverSettings& settings, FrameWindow window)
-    : placement_(&placement),
-      oracle_(&oracle),
-      settings_(withDefaultEps(resolvedFor(settings, placement.scene()), kFrameByFrameEps)),
-      hierarchy_(placement, window) {
+    : placement_(&placement), oracle_(&oracle), settings_(settings), hierarchy_(placement, window) {
+  if (!settings.eps) throw std::logic_error("HierarchicalSolver: settings not resolved (no eps)");
   const Scene& scene = placement.scene();
   double maxEmission = 0;
   for (uint32_t f = 0; f < scene.faces.size(); ++f) {

@@ -18,6 +18,7 @@ namespace strad {
 
 class HierarchicalSolver {
  public:
+  // `settings` as resolveSettings gives them (SolveSetup::settings): eps and minArea set.
   HierarchicalSolver(const Placement& placement, const Oracle& oracle,
                      const SolverSettings& settings, FrameWindow window);
 

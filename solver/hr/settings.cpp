@@ -5,7 +5,9 @@
 
 namespace strad {
 
-SolverSettings resolvedFor(const SolverSettings& settings, const Scene& scene) {
+namespace {
+
+double totalArea(const Scene& scene) {
   double total = 0;
   for (const Face& face : scene.faces) {
     Polygon local;
@@ -13,21 +15,41 @@ SolverSettings resolvedFor(const SolverSettings& settings, const Scene& scene) {
     for (int i = 0; i < face.vertexCount; ++i) local.vertices[i] = face.local[i];
     total += local.area();
   }
-  SolverSettings resolved = settings;
-  if (settings.minArea > 0)
-    resolved.minAreaFraction = total > 0 ? settings.minArea / total : 0.0;
+  return total;
+}
+
+double defaultEps(Mode mode, const Placement& placement) {
+  return mode == Mode::SpaceTime && placement.hasRelativeMotion() ? kSpaceTimeEps
+                                                                  : kFrameByFrameEps;
+}
+
+}  // namespace
+
+SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Placement& placement) {
+  const double total = totalArea(placement.scene());
+  SolverSettings resolved = given;
+  if (given.minArea > 0)
+    resolved.minAreaFraction = total > 0 ? given.minArea / total : 0.0;
   else
-    resolved.minArea = settings.minAreaFraction * total;
+    resolved.minArea = given.minAreaFraction * total;
+  if (!resolved.eps) resolved.eps = defaultEps(mode, placement);
   return resolved;
 }
 
-SolverSettings withDefaultEps(SolverSettings settings, double fallback) {
-  if (!settings.eps) settings.eps = fallback;
-  return settings;
-}
-
-double spaceTimeDefaultEps(const Placement& placement) {
-  return placement.hasRelativeMotion() ? kSpaceTimeEps : kFrameByFrameEps;
+std::vector<std::string> defaultSettingKeys(const SolverSettings& settings) {
+  if (!settings.given) return {};
+  const std::set<std::string>& given = *settings.given;
+  // The smallest area is one setting given in either of two forms.
+  const bool areaGiven = given.count("min_area") || given.count("min_area_fraction");
+  std::vector<std::string> defaults;
+  forEachField(
+      [&](const char* key, const auto&) {
+        const std::string k = key;
+        const bool isArea = k == "min_area" || k == "min_area_fraction";
+        if (isArea ? !areaGiven : !given.count(k)) defaults.push_back(k);
+      },
+      settings);
+  return defaults;
 }
 
 }  // namespace strad

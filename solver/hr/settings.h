@@ -4,9 +4,12 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
+#include "solver/hr/mode.h"
 #include "solver/util/sampling.h"
 
 namespace strad {
@@ -29,8 +32,8 @@ struct SolverSettings {
   // A link is refined when the error it makes in its receiver's radiosity exceeds eps times
   // the brightest face's radiosity (the largest channel of a face's mean over the window; the
   // largest emission before the first gather) times (1 - the largest reflectance): errors are
-  // amplified by about 1 / (1 - rho) through later bounces. Unset, each mode's driver takes its
-  // default (withDefaultEps); a solver given none takes frame by frame's.
+  // amplified by about 1 / (1 - rho) through later bounces. Unset, resolveSettings gives the
+  // mode's default.
   std::optional<double> eps;
   // No element smaller than minArea (m^2) is made. 0 derives it from the scene:
   // minAreaFraction of the scene's total area, so that the same scene at any scale refines
@@ -51,22 +54,25 @@ struct SolverSettings {
   // visibility structures are built; 0 for none. Not a report setting: it changes whether a
   // run ends, never its numbers.
   uint64_t maxMemoryBytes = 0;
+  // The report keys of the settings the user gave (forEachField's); the others took their
+  // defaults. None where that is not known (a report written before it was recorded).
+  std::optional<std::set<std::string>> given = std::set<std::string>{};
 };
 
-struct Scene;
 class Placement;
 
-// The settings with minArea and minAreaFraction both set for `scene`: the one given, the other
-// derived from the scene's total area.
-SolverSettings resolvedFor(const SolverSettings& settings, const Scene& scene);
+// The settings a run of `mode` takes on the scene placed by `placement`, resolved once for the
+// solver, the oracle and the report: eps the one given, else the mode's default; minArea and
+// minAreaFraction both set, the one given and the other derived from the scene's total area.
+// Space-time's default eps is kSpaceTimeEps where something moves relative to something else.
+// With no relative motion nothing splits in time, the hierarchy is a frame's and so is its error
+// at any eps: it takes frame by frame's, and costs what a frame costs.
+SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Placement& placement);
 
-// The settings with eps set: the one given, else `fallback` (a mode's default).
-SolverSettings withDefaultEps(SolverSettings settings, double fallback);
-
-// Space-time's default eps for a scene: kSpaceTimeEps where something moves relative to
-// something else. With no relative motion nothing splits in time, the hierarchy is a frame's
-// and so is its error at any eps: it takes frame by frame's, and costs what a frame costs.
-double spaceTimeDefaultEps(const Placement& placement);
+// The report keys of the settings that took their defaults (none given): the built-in value, the
+// mode's eps, or a value derived from one (min_area from the default min_area_fraction). Empty
+// when settings.given is not known.
+std::vector<std::string> defaultSettingKeys(const SolverSettings& settings);
 
 // Calls visit(key, s.member...) for each member of one or more SolverSettings, by its report
 // key (SPEC section 3).

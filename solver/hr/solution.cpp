@@ -24,8 +24,7 @@ void Solution::addFrame(const std::vector<Rgb>& radiosity) {
   for (size_t i = 0; i < radiosity.size(); ++i) objects[i].perFrame.push_back(radiosity[i]);
 }
 
-Solution emptySolution(const std::string& mode, const Placement& placement,
-                       const SolverSettings& settings) {
+Solution emptySolution(Mode mode, const Placement& placement, const SolverSettings& settings) {
   const Scene& scene = placement.scene();
   Solution solution;
   solution.mode = mode;

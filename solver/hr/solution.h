@@ -92,7 +92,7 @@ struct ObjectRadiosity {
 };
 
 struct Solution {
-  std::string mode;  // "static" or "spacetime"
+  Mode mode = Mode::FrameByFrame;
   int frames = 0;
   SolverSettings settings;
   PhaseTimes timing;
@@ -117,7 +117,6 @@ struct Solution {
 class Placement;
 
 // A solution with its mode, settings and objects (names and areas) filled in, no frames yet.
-Solution emptySolution(const std::string& mode, const Placement& placement,
-                       const SolverSettings& settings);
+Solution emptySolution(Mode mode, const Placement& placement, const SolverSettings& settings);
 
 }  // namespace strad

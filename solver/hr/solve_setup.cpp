@@ -16,14 +16,20 @@ const Scene* fittingMemoryCap(const Scene& scene, const SolverSettings& settings
   return &scene;
 }
 
+static_assert(kModes[size_t(Mode::FrameByFrame)] == Mode::FrameByFrame &&
+              kModes[size_t(Mode::SpaceTime)] == Mode::SpaceTime);
+
 }  // namespace
 
-SolveSetup::SolveSetup(const Scene& scene, const SolverSettings& settings)
-    : scene_(fittingMemoryCap(scene, settings)),
-      settings_(resolvedFor(settings, scene)),
+// The oracle reads only what both modes share (rays, quadrature, time samples): either mode's
+// settings make the same one.
+SolveSetup::SolveSetup(const Scene& scene, const SolverSettings& given)
+    : scene_(fittingMemoryCap(scene, given)),
       placement_(scene),
+      settings_{resolveSettings(given, Mode::FrameByFrame, placement_),
+                resolveSettings(given, Mode::SpaceTime, placement_)},
       visibility_(placement_),
-      oracle_(makeOracle(settings.oracle, visibility_, settings)),
+      oracle_(makeOracle(given.oracle, visibility_, settings(Mode::FrameByFrame))),
       buildSeconds_(secondsSince(start_)) {}
 
 }  // namespace strad

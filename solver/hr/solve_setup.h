@@ -1,9 +1,10 @@
 // What a solve needs besides its hierarchy, in either mode: the scene placed at every frame,
-// visibility over all frames and the oracle. Built once, shared by every frame of a
-// frame-by-frame solve and by both modes of a bench; its build time counts in each mode's
-// total.
+// the settings resolved for each mode, visibility over all frames and the oracle. Built once,
+// shared by every frame of a frame-by-frame solve and by both modes of a bench; its build time
+// counts in each mode's total.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 
@@ -18,10 +19,12 @@ class SolveSetup {
  public:
   // `scene` must outlive the setup. Throws InputError for an unknown oracle, ResourceError when
   // the visibility structures would not fit settings.maxMemoryBytes.
-  SolveSetup(const Scene& scene, const SolverSettings& settings);
+  SolveSetup(const Scene& scene, const SolverSettings& given);
 
   const Scene& scene() const { return *scene_; }
-  const SolverSettings& settings() const { return settings_; }
+  // The settings a solve in `mode` runs with (resolveSettings): what the solver, the oracle and
+  // the report read.
+  const SolverSettings& settings(Mode mode) const { return settings_[size_t(mode)]; }
   const Placement& placement() const { return placement_; }
   const Visibility& visibility() const { return visibility_; }
   const Oracle& oracle() const { return *oracle_; }
@@ -32,8 +35,8 @@ class SolveSetup {
  private:
   Clock::time_point start_ = Clock::now();  // first: the members below are built after it
   const Scene* scene_;
-  SolverSettings settings_;
   Placement placement_;
+  std::array<SolverSettings, kModes.size()> settings_;  // by Mode
   Visibility visibility_;
   std::unique_ptr<Oracle> oracle_;
   double buildSeconds_ = 0;

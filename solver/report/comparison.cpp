@@ -60,7 +60,8 @@ void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
     currentAt["frames"].fail("differs from BASE's: not the same animation");
   checkSameSettings(base.settings, current.settings, currentAt.where(), comparison);
   if (base.mode != current.mode)
-    comparison.notes.push_back(prefix + "mode: BASE " + base.mode + ", NEW " + current.mode);
+    comparison.notes.push_back(prefix + "mode: BASE " + modeName(base.mode) + ", NEW " +
+                               modeName(current.mode));
 
   addCheckedRow(comparison, prefix + "timing.total_s", base.timing.total_s, current.timing.total_s,
                 limits.maxSlowdown, ComparisonLimits::kTimeFloor_s);
@@ -172,8 +173,9 @@ Comparison compareReports(const JsonDocument& base, const JsonDocument& current,
     compareSolutions(b, c, "", limits, comparison);
     return comparison;
   }
-  for (const char* mode : {"static", "spacetime"})
-    compareSolutions(b[mode], c[mode], std::string(mode) + ".", limits, comparison);
+  for (Mode mode : kModes)
+    compareSolutions(b[modeName(mode)], c[modeName(mode)], std::string(modeName(mode)) + ".",
+                     limits, comparison);
   compareBenchSummaries(b, c, limits, comparison);
   return comparison;
 }

@@ -39,24 +39,29 @@ void requireFiniteNumbers(const nlohmann::json& value, const std::string& pointe
 }  // namespace
 
 nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
-  return {{"scene", scene.name},
-          {"mode", solution.mode},
-          {"frames", solution.frames},
-          {"settings", solution.settings},
-          {"timing", solution.timing},
-          {"memory", memoryToJson(solution)},
-          {"counts", solution.counts},
-          {"converged", solution.converged},
-          {"last_change", solution.lastChange},
-          {"objects", solution.objects}};
+  nlohmann::json j = {{"scene", scene.name},
+                      {"mode", modeName(solution.mode)},
+                      {"frames", solution.frames},
+                      {"settings", solution.settings},
+                      {"timing", solution.timing},
+                      {"memory", memoryToJson(solution)},
+                      {"counts", solution.counts},
+                      {"converged", solution.converged},
+                      {"last_change", solution.lastChange},
+                      {"objects", solution.objects}};
+  if (solution.settings.given) j["default_settings"] = defaultSettingKeys(solution.settings);
+  return j;
 }
 
 Solution readSolution(const JsonCursor& c) {
   Solution solution;
-  solution.mode = c["mode"].string();
+  // A lifetimes report is a frame-by-frame solve's.
+  solution.mode = c["mode"].string() == "lifetimes" ? Mode::FrameByFrame : readMode(c["mode"]);
   solution.frames = c["frames"].integer();
   if (solution.frames < 1) c["frames"].fail("must be at least 1");
   solution.settings = readSettings(c["settings"]);
+  if (const auto defaults = c.find("default_settings"))
+    solution.settings.given = givenSettingKeys(*defaults);
   solution.timing = readTiming(c["timing"]);
   readMemory(c["memory"], solution);
   solution.counts = readCounts(c["counts"]);

@@ -114,7 +114,29 @@ SolverSettings readSettings(const JsonCursor& c) {
           settings.quadratureOrder >= 1 && settings.quadratureOrder <= kMaxQuadratureOrder,
           "in [1, " + std::to_string(kMaxQuadratureOrder) + "]");
   require("time_samples", settings.timeSamples >= 1, ">= 1");
+  // Which were given is a solution's (its default_settings), not known from the values.
+  settings.given.reset();
   return settings;
+}
+
+std::set<std::string> givenSettingKeys(const JsonCursor& defaults) {
+  std::set<std::string> given;
+  const SolverSettings keys;
+  forEachField([&given](const char* key, const auto&) { given.insert(key); }, keys);
+  for (const JsonCursor& d : defaults.elements()) {
+    const std::string key = d.string();
+    if (!given.erase(key)) d.fail("is not a setting's key");
+  }
+  // The smallest area is given in one form or the other, never one without the other.
+  if (given.count("min_area") != given.count("min_area_fraction"))
+    defaults.fail("lists one of min_area and min_area_fraction without the other");
+  return given;
+}
+
+Mode readMode(const JsonCursor& c) {
+  const std::string name = c.string();
+  if (const auto mode = modeNamed(name)) return *mode;
+  c.fail("is \"" + name + "\"; expected static or spacetime");
 }
 
 PhaseTimes readTiming(const JsonCursor& c) {

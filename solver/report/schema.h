@@ -5,6 +5,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,12 @@ nlohmann::json memoryToJson(const Solution& solution);
 // Readers: every key required, of the right type and range (times and counts >= 0, settings as
 // the command line accepts them, areas > 0, radiosity >= 0 at each of `frames` frames); throw
 // InputError naming the file and the JSON pointer.
+// The settings' values; which of them were given is left unknown (given empty).
 SolverSettings readSettings(const JsonCursor& c);
+// The keys of the settings given, from a solution's "default_settings" (those not given).
+std::set<std::string> givenSettingKeys(const JsonCursor& defaults);
+// A solution's "mode": static or spacetime.
+Mode readMode(const JsonCursor& c);
 PhaseTimes readTiming(const JsonCursor& c);
 Counts readCounts(const JsonCursor& c);
 std::vector<ObjectRadiosity> readObjects(const JsonCursor& c, int frames);

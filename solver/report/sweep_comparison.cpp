@@ -11,8 +11,8 @@ namespace {
 
 std::string runLabel(const SweepRun& run) {
   const SolverSettings& s = run.solution.settings;
-  return run.solution.mode + " eps " + formatNumber(s.eps.value()) + " area " +
-         formatNumber(s.minArea) + " " + s.oracle;
+  return std::string(modeName(run.solution.mode)) + " eps " + formatNumber(s.eps.value()) +
+         " area " + formatNumber(s.minArea) + " " + s.oracle;
 }
 
 std::string levelLabel(const SweepLevel& level) {
@@ -24,10 +24,11 @@ void compareRuns(const SweepReport& base, const SweepReport& current,
                  const ComparisonLimits& limits, Comparison& comparison) {
   std::map<std::string, const SweepRun*> currentRuns;
   for (const SweepRun& run : current.runs)
-    currentRuns[run.solution.mode + " " + resultSettingsKey(run.solution.settings)] = &run;
+    currentRuns[modeName(run.solution.mode) + std::string(" ") +
+                resultSettingsKey(run.solution.settings)] = &run;
   for (const SweepRun& run : base.runs) {
-    const auto found =
-        currentRuns.find(run.solution.mode + " " + resultSettingsKey(run.solution.settings));
+    const auto found = currentRuns.find(modeName(run.solution.mode) + std::string(" ") +
+                                        resultSettingsKey(run.solution.settings));
     if (found == currentRuns.end()) {
       comparison.notes.push_back("NEW has no run " + runLabel(run));
       continue;

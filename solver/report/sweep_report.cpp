@@ -12,10 +12,9 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kModes[] = {"static", "spacetime"};
 constexpr const char* kStaticDefault = "static default";
 
-std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, const std::string& mode,
+std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, Mode mode,
                                  const std::string& oracle = "") {
   std::vector<TradePoint> points;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -27,24 +26,24 @@ std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, const std::s
 }
 
 // The oracles the runs of `mode` used.
-std::set<std::string> oraclesOf(const std::vector<SweepRun>& runs, const std::string& mode) {
+std::set<std::string> oraclesOf(const std::vector<SweepRun>& runs, Mode mode) {
   std::set<std::string> oracles;
   for (const SweepRun& r : runs)
     if (r.solution.mode == mode) oracles.insert(r.solution.settings.oracle);
   return oracles;
 }
 
-json frontToJson(const std::string& mode, const std::vector<std::string>& oracles,
+json frontToJson(Mode mode, const std::vector<std::string>& oracles,
                  const std::vector<TradePoint>& front) {
   json indices = json::array();
   for (const TradePoint& p : front) indices.push_back(p.run);
-  return {{"mode", mode}, {"oracles", oracles}, {"runs", std::move(indices)}};
+  return {{"mode", modeName(mode)}, {"oracles", oracles}, {"runs", std::move(indices)}};
 }
 
 // Per mode, the front of all its runs; and per oracle too when the mode ran several.
 json frontsToJson(const std::vector<SweepRun>& runs) {
   json fronts = json::array();
-  for (const char* mode : kModes) {
+  for (Mode mode : kModes) {
     const std::set<std::string> oracles = oraclesOf(runs, mode);
     if (oracles.empty()) continue;
     const std::vector<std::string> all(oracles.begin(), oracles.end());
@@ -57,11 +56,9 @@ json frontsToJson(const std::vector<SweepRun>& runs) {
 }
 
 // The run of `mode` at its default settings, as a solve of `scene` resolves them.
-std::optional<size_t> defaultRun(const std::vector<SweepRun>& runs, const std::string& mode,
-                                 const Scene& scene) {
-  const double eps = mode == "spacetime" ? spaceTimeDefaultEps(Placement(scene)) : kFrameByFrameEps;
+std::optional<size_t> defaultRun(const std::vector<SweepRun>& runs, Mode mode, const Scene& scene) {
   const std::string defaults =
-      resultSettingsKey(withDefaultEps(resolvedFor(SolverSettings{}, scene), eps));
+      resultSettingsKey(resolveSettings(SolverSettings{}, mode, Placement(scene)));
   for (size_t i = 0; i < runs.size(); ++i)
     if (runs[i].solution.mode == mode && resultSettingsKey(runs[i].solution.settings) == defaults)
       return i;
@@ -94,14 +91,16 @@ json levelToJson(const SweepLevel& l) {
 
 json sweepRunToJson(const SweepRun& run) {
   const Solution& s = run.solution;
-  return {{"mode", s.mode},
-          {"settings", s.settings},
-          {"timing", s.timing},
-          {"memory", memoryToJson(s)},
-          {"counts", s.counts},
-          {"error", run.accuracy.error},
-          {"smooth_error", run.accuracy.smoothError},
-          {"flicker", run.accuracy.flicker}};
+  json j = {{"mode", modeName(s.mode)},
+            {"settings", s.settings},
+            {"timing", s.timing},
+            {"memory", memoryToJson(s)},
+            {"counts", s.counts},
+            {"error", run.accuracy.error},
+            {"smooth_error", run.accuracy.smoothError},
+            {"flicker", run.accuracy.flicker}};
+  if (s.settings.given) j["default_settings"] = defaultSettingKeys(s.settings);
+  return j;
 }
 
 double readNonNegative(const JsonCursor& c) {
@@ -112,10 +111,10 @@ double readNonNegative(const JsonCursor& c) {
 
 SweepRun readRun(const JsonCursor& c) {
   SweepRun run;
-  run.solution.mode = c["mode"].string();
-  if (run.solution.mode != "static" && run.solution.mode != "spacetime")
-    c["mode"].fail("is \"" + run.solution.mode + "\"; expected static or spacetime");
+  run.solution.mode = readMode(c["mode"]);
   run.solution.settings = readSettings(c["settings"]);
+  if (const auto defaults = c.find("default_settings"))
+    run.solution.settings.given = givenSettingKeys(*defaults);
   run.solution.timing = readTiming(c["timing"]);
   readMemory(c["memory"], run.solution);
   run.solution.counts = readCounts(c["counts"]);
@@ -142,22 +141,22 @@ std::string resultSettingsKey(const SolverSettings& settings) {
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
                                          const std::vector<double>& givenLevels, const Scene& scene,
                                          const std::string& oracle) {
-  const std::vector<TradePoint> staticFront = paretoFront(pointsOf(runs, "static"));
+  const std::vector<TradePoint> staticFront = paretoFront(pointsOf(runs, Mode::FrameByFrame));
   std::vector<std::string> oracles;
   if (!oracle.empty())
     oracles.push_back(oracle);
   else
-    for (const std::string& each : oraclesOf(runs, "spacetime")) oracles.push_back(each);
+    for (const std::string& each : oraclesOf(runs, Mode::SpaceTime)) oracles.push_back(each);
   std::vector<std::vector<TradePoint>> spacetimeFronts;
   for (const std::string& each : oracles)
-    spacetimeFronts.push_back(paretoFront(pointsOf(runs, "spacetime", each)));
+    spacetimeFronts.push_back(paretoFront(pointsOf(runs, Mode::SpaceTime, each)));
   const auto level = [&](const char* name, double error) {
     SweepLevel l{name, equalErrorSpeedup(staticFront, spacetimeFronts, error), ""};
     if (oracles.size() > 1 && l.speedup.candidate) l.oracle = oracles[*l.speedup.candidate];
     return l;
   };
   std::vector<SweepLevel> levels;
-  if (const auto i = defaultRun(runs, "static", scene))
+  if (const auto i = defaultRun(runs, Mode::FrameByFrame, scene))
     levels.push_back(level(kStaticDefault, runs[*i].accuracy.error.max));
   for (double error : givenLevels) levels.push_back(level("given", error));
   return levels;
@@ -186,14 +185,14 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
   json runsJson = json::array();
   for (const SweepRun& run : runs) runsJson.push_back(sweepRunToJson(run));
   json defaults = json::object();
-  for (const char* mode : kModes)
-    if (const auto i = defaultRun(runs, mode, scene)) defaults[mode] = *i;
+  for (Mode mode : kModes)
+    if (const auto i = defaultRun(runs, mode, scene)) defaults[modeName(mode)] = *i;
   json levels = json::array();
   for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene))
     levels.push_back(levelToJson(level));
   // Each space-time oracle's own front against the static one, when the sweep ran several.
   json byOracle = json::object();
-  const std::set<std::string> oracles = oraclesOf(runs, "spacetime");
+  const std::set<std::string> oracles = oraclesOf(runs, Mode::SpaceTime);
   if (oracles.size() > 1)
     for (const std::string& oracle : oracles)
       for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene, oracle))

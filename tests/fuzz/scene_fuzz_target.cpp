@@ -15,7 +15,7 @@
 #include <string_view>
 
 #include "baseline/frame_by_frame.h"
-#include "solver/hr/space_time_solve.h"
+#include "baseline/space_time.h"
 #include "solver/report/report.h"
 #include "solver/scene/scene_loader.h"
 #include "solver/util/error.h"

@@ -6,6 +6,7 @@
 
 namespace strad {
 
+// One HierarchicalSolver over every frame; the observer hears the converged hierarchy once.
 Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress = {},
                         const SolutionObserver& observer = {});
 
