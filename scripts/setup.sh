@@ -7,7 +7,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 bash scripts/install_packages.sh cmake g++ make libembree-dev libglm-dev nlohmann-json3-dev \
   libtinyobjloader-dev catch2 libtbb-dev libbenchmark-dev libpng-dev
-# The workflow's (workflow/Snakefile) and scripts/paper_report.py's, without the many packages
+# The workflow's (workflow/Snakefile) and scripts/paper_report's, without the many packages
 # they only recommend.
 bash scripts/install_packages.sh --no-install-recommends snakemake python3-matplotlib
 

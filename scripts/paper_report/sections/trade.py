@@ -1,0 +1,138 @@
+"""Section 1: the speed/accuracy trade of both modes against converged references."""
+
+from ..figures.sweeps import pareto
+from ..fronts import pooled_front
+from ..paper import PAPER
+from ..reports import load_reference
+from ..text import (count, describe_settings, mode_name, oracle_of, percent, seconds,
+                    speedup_cell, table)
+
+INTRODUCTION = (
+    "Each mode is run at several settings (`strad sweep`, one `strad solve --reference` "
+    "a job in the workflow); each run's error is its distance from a converged frame-by-"
+    "frame reference (`strad reference`): per reference frame, the relative RMS difference "
+    "of the radiosity as the solver holds it, area-weighted over the faces that do not "
+    "emit, on the reference's evaluation grid; the max over the reference frames is the "
+    "error here. The front of each mode is the runs no other run of that mode beats in "
+    "both time and error. The equal-error speedup is the time each mode's front needs to "
+    "reach an error, interpolated log-log between the runs that bracket it, and their "
+    "ratio; space-time's is its fastest oracle's there, each oracle on its own front "
+    "(section 2). The paper's speedups are at its own (unmeasured) accuracy.\n\n")
+
+NOT_REACHED = (
+    "\"not reached\": no two runs of that mode's front bracket that error, so the "
+    "time it needs is not measured: the sweep's grid (workflow/config.yaml) does "
+    "not bracket it. Where every run of a front is below the error, the front needs "
+    "at most its fastest run's time, which bounds the speedup (\"at least\", \"at "
+    "most\").\n\n")
+
+REFERENCE_NOTE = (
+    "The self-error is the reference's difference from the same frames solved at twice its "
+    "eps and min area (conservative: it holds that coarser solve's own error). A third "
+    "solve at four times gives the observed order p of the convergence, and, if the errors "
+    "of the three are independent (they add in quadrature), the reference's own error. "
+    "Flicker: the RMS over consecutive reference frames of the change in the solution minus "
+    "the change in the reference, relative to the reference (0 for a steady bias); the smooth "
+    "error is that of the smooth reconstruction, what `render --smooth` shows.\n\n")
+
+JOBS_NOTE = ("In the workflow each solve is a job of its own, a process with one thread "
+             "(`sweeps.threads` in workflow/config.yaml), two at a time on 2 cores.\n")
+
+
+def section_trade(sweeps, figures):
+    out = ["## 1. The speed/accuracy trade, against converged references\n\n"]
+    if not sweeps:
+        return out + ["No sweep report found (reports/sweeps/SCENE-sweep.json).\n"]
+    out.append(INTRODUCTION)
+    if figures.available():
+        out.append("![Pareto fronts](%s)\n\n" % pareto(figures, sweeps))
+    out.append("### Equal-error speedups\n\n")
+    out.append(speedups_table(sweeps))
+    out.append(NOT_REACHED)
+    out.append("### Each mode at its defaults, and the reference\n\n")
+    out.append(defaults_table(sweeps))
+    out.append(references_table(sweeps))
+    out.append(REFERENCE_NOTE)
+    out.append("### Every run\n\n")
+    out.append(runs_table(sweeps))
+    out.append(JOBS_NOTE)
+    return out
+
+
+def speedup_row(scene, entry):
+    label = ("%s (frame by frame's default)" % percent(entry["error"])
+             if entry["level"] == "static default" else percent(entry["error"]))
+    return [scene.upper(), label,
+            seconds(entry["static_s"]) if "static_s" in entry else "not reached",
+            seconds(entry["spacetime_s"]) + oracle_of(entry)
+            if "spacetime_s" in entry else "not reached",
+            speedup_cell(entry), "%.2fx" % PAPER[scene]["speedup"]]
+
+
+def speedups_table(sweeps):
+    rows = [speedup_row(scene, entry)
+            for scene, sweep in sweeps for entry in sweep["equal_error_speedup"]]
+    return table(["scene", "error", "frame by frame", "space-time", "speedup",
+                  "paper's speedup"], rows)
+
+
+def defaults_table(sweeps):
+    rows = []
+    for scene, sweep in sweeps:
+        for mode in ("static", "spacetime"):
+            i = sweep["default_runs"].get(mode)
+            if i is None:
+                continue
+            r = sweep["runs"][i]
+            rows.append([scene.upper(), mode_name(mode), seconds(r["timing"]["total_s"]),
+                         percent(r["error"]["mean_rel_rms"]), percent(r["error"]["p95_rel_rms"]),
+                         percent(r["error"]["max_rel_rms"]),
+                         percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"])])
+    return table(["scene", "mode (default settings)", "time", "error, mean",
+                  "error, p95", "error, max", "smooth error, max", "flicker"], rows)
+
+
+def reference_cells(reference):
+    """The reference's own error estimated, the observed order and its time, from the
+    reference file (n/a where it is not found)."""
+    estimated, order, timing = "n/a", "n/a", "n/a"
+    if reference:
+        convergence = reference["self_error"].get("convergence")
+        if convergence:
+            estimated = percent(convergence["estimated_max_rel_rms"])
+            order = "%.2f" % convergence["order"]
+        t = reference["timing"]
+        timing = seconds(t["total_s"] + t["coarser_s"] + t["coarsest_s"])
+    return estimated, order, timing
+
+
+def reference_row(scene, sweep):
+    info = sweep["reference"]
+    estimated, order, timing = reference_cells(load_reference(sweep))
+    static_default = sweep["default_runs"].get("static")
+    ratio = ("%.1fx" % (sweep["runs"][static_default]["error"]["max_rel_rms"] /
+                        info["self_error"])
+             if static_default is not None and info["self_error"] > 0 else "n/a")
+    frames = info["frames"]
+    return [scene.upper(), describe_settings(info["settings"]),
+            "%d (stride %d)" % (len(frames), frames[1] - frames[0]) if len(frames) > 1 else "1",
+            percent(info["self_error"]), estimated, order, ratio, timing]
+
+
+def references_table(sweeps):
+    return table(["scene", "reference settings", "frames", "self-error (max)",
+                  "its own error, estimated", "observed order", "f-b-f default / self-error",
+                  "reference's time"], [reference_row(scene, sweep) for scene, sweep in sweeps])
+
+
+def runs_table(sweeps):
+    rows = []
+    for scene, sweep in sweeps:
+        fronts = {m: set(pooled_front(sweep, m)) for m in ("static", "spacetime")}
+        for i, r in enumerate(sweep["runs"]):
+            rows.append([scene.upper(), r["mode"], describe_settings(r["settings"]),
+                         seconds(r["timing"]["total_s"]), percent(r["error"]["max_rel_rms"]),
+                         percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"]),
+                         count(r["counts"]["elements"]), "yes" if i in fronts[r["mode"]] else ""])
+    return table(["scene", "mode", "settings", "time", "error, max", "smooth error, max",
+                  "flicker", "elements", "on the front"], rows)
