@@ -16,3 +16,7 @@ foreach(check dry-run sweep)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow_test.sh ${check} ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:strad>)
 endforeach()
+# scripts/paper_report on hand-written reports (tests/data/paper_report/), with Debian's python3.
+add_test(NAME "paper_report: paper.md from fixture reports"
+         COMMAND /usr/bin/python3 -m unittest -v paper_report_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
