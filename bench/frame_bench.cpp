@@ -43,7 +43,7 @@ void BM_StaticFrame(benchmark::State& state, const std::string& file) {
   state.counters["hierarchy_bytes"] = double(hierarchyBytes);
   // Over the solve's wall time: kIsRate would divide by the loop's CPU time instead.
   state.counters["rays_per_s"] = double(counts.rays) * double(state.iterations()) / seconds;
-  // Links made per second of the solve: the figure SPLASH-2's HR is compared on (issue 10).
+  // Links made per second of the solve: the figure SPLASH-2's HR is compared on.
   state.counters["links_per_s"] = double(counts.links) * double(state.iterations()) / seconds;
   state.SetLabel(bench.scene.name + " frame " + std::to_string(frame) + " of " +
                  std::to_string(bench.setup.frames()));

@@ -70,7 +70,7 @@ TEST_CASE("a transient blocker splits time around its frames only", "[spacetime]
   for (const char* oracle : {"bf", "bf-overlay"}) {
     // The smallest area that was the default before it became relative to the scene: finer,
     // the links of elements that span [10, 20), each with a temporal error just under the
-    // threshold, add up to a 2.6 % shadow at frames 15 to 19 (docs/known-issues.md).
+    // threshold, add up to a 2.6 % shadow at frames 15 to 19 (docs/known-limits.md).
     SolverSettings settings;
     settings.minArea = 0.004;
     settings.oracle = oracle;
@@ -114,7 +114,7 @@ TEST_CASE("furnace with a moving block: B = E / (1 - rho) at every frame, with e
     settings.oracle = oracle;
     const Solution st = solveSpaceTime(SolveSetup(scene, settings));
     // Frame by frame gets within 0.1 % here. The BF oracles' sampled frames for the tumbling
-    // block's links leave up to about 1.3 % (docs/known-issues.md); the motion volumes split
+    // block's links leave up to about 1.3 % (docs/known-limits.md); the motion volumes split
     // those links in time until the frames that see the block are apart.
     const double tolerance = oracle == "volumes" ? 0.002 : 0.02;
     for (const ObjectRadiosity& o : st.objects)

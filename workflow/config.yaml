@@ -29,7 +29,7 @@ sweeps:
   scenes:
     actor: scenes/actor.json
     light: scenes/light.json
-    # The oracle comparison's (issue 8): a moving object in a closed room, and a shadow that
+    # The oracle comparison's: a moving object in a closed room, and a shadow that
     # lasts one frame (frame 10, a reference frame).
     cornell-moving: scenes/cornell-moving.json
     blocker-blink: scenes/analytic/blocker-blink.json
@@ -47,7 +47,7 @@ sweeps:
     spacetime:
       eps: [0.001, 0.0005, 0.00025]
       min_area: [default]
-      # bf-overlay is bf with the other policy for competing subdivisions (issue 8.3).
+      # bf-overlay is bf with the other policy for competing subdivisions (overlays).
       oracle: [bf, bf-uniform, bf-overlay, volumes, bounded, bf-receiver]
       # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
       # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at

@@ -127,7 +127,7 @@ def make_perpendicular_squares():
 
 
 def make_hinged_squares(degrees):
-    """Two unit squares sharing an edge at a grazing angle (issue 9's item 7)."""
+    """Two unit squares sharing an edge at a grazing angle (a robustness case at the extremes)."""
     th = math.radians(degrees)
     f = ff_hinged_squares(degrees)
     d = ("Two unit squares sharing the edge x = z = 0, y in [0, 1], %g degrees apart: the "

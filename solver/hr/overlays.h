@@ -1,6 +1,7 @@
 // Overlays (element.h): a time-split element split in space without pushing its links down to
-// every time child (the paper's future work 2, issue 8.3). An overlay relays: its links'
-// light goes to the elements of the partition it covers, and its radiosity is their mean.
+// every time child (the paper's future work 2; docs/oracles.md, "Competing subdivisions"). An
+// overlay relays: its links' light goes to the elements of the partition it covers, and its
+// radiosity is their mean.
 #pragma once
 
 #include <array>
