@@ -8,7 +8,7 @@ template <typename V>
 nlohmann::json valueToJson(const V& value) {
   return value;
 }
-// A solution's settings are those it ran with: its driver set eps (withDefaultEps).
+// A solution's settings are those it ran with, eps set (resolveSettings).
 nlohmann::json valueToJson(const std::optional<double>& value) {
   return value.value();
 }
