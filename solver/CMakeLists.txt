@@ -1,10 +1,11 @@
-# The solver's layers, each a library that depends only on those below it; third-party
-# libraries are PRIVATE where no header of the layer needs them, so the build enforces the
-# layering (README: "Layers").
-#   util      geometry, sampling, hashing, JSON cursor, atomic files, parallel loops, timing
-#   scene     the scene format and loader, motion, placement, motion volumes
-#   accel     Embree: visibility between surfaces, primary rays
-#   hr        elements, links, hierarchy, form factors, oracles, the solve loop, space-time
+# The solver's layers, each a library that links only those below it; third-party libraries are
+# PRIVATE where no header of the layer needs them, and ctest checks that no file includes a
+# header of a layer its own does not link (README: "Layers").
+#   util      geometry, sampling, hashing, JSON cursor, atomic files, parallel loops, GMRES, timing
+#   scene     the scene format and loader, motion, placement
+#   accel     Embree: visibility between surfaces, shafts, motion volumes, primary rays
+#   hr        elements, links, hierarchy, form factors, oracles, the solver, SolveSetup and the
+#             settings resolved per mode
 #   analysis  evaluation grid, radiosity lookup, differences, link lifetimes, the error against a
 #             reference, Pareto fronts
 #   render    camera, renderer, images

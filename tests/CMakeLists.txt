@@ -7,6 +7,7 @@ target_link_libraries(strad_tests PRIVATE strad_baseline strad_render strad_repo
 target_compile_definitions(strad_tests PRIVATE STRAD_BINARY="$<TARGET_FILE:strad>"
                            STRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strad_tests strad)
+strad_layer_folder(strad_tests ${CMAKE_CURRENT_SOURCE_DIR})
 catch_discover_tests(strad_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_subdirectory(fuzz)
@@ -19,4 +20,13 @@ endforeach()
 # scripts/paper_report on hand-written reports (tests/data/paper_report/), with Debian's python3.
 add_test(NAME "paper_report: paper.md from fixture reports"
          COMMAND /usr/bin/python3 -m unittest -v paper_report_test
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The layering (the top-level CMakeLists.txt writes layers.txt): no upward or sideways include;
+# and the check itself, on a tree made to break it.
+add_test(NAME "layering: no file includes a header of a layer it does not link"
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+                 ${CMAKE_BINARY_DIR}/layers.txt ${PROJECT_SOURCE_DIR})
+add_test(NAME "layering: the check fails on an upward include"
+         COMMAND /usr/bin/python3 -m unittest -v check_layering_test
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
