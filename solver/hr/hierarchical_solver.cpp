@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "solver/hr/link_transport.h"
 #include "solver/hr/overlays.h"
 #include "solver/util/gmres.h"
 #include "solver/util/memory_cap.h"
@@ -68,9 +69,7 @@ Link HierarchicalSolver::makeLink(uint32_t receiver, uint32_t sender, OracleWork
   // one-frame element keeps the rest.
   const bool canSpace = splittableInSpace(receiver) || splittableInSpace(sender);
   const bool canTime = hierarchy_[receiver].frameCount() > 1 || hierarchy_[sender].frameCount() > 1;
-  const double space = canSpace ? e.spaceError : 0.0, time = canTime ? e.timeError : 0.0;
-  const Link link{receiver, sender, float(e.formFactor),
-                  Link::signedError(rho * std::max(space, time), time > space)};
+  const Link link = linkFromEstimate(receiver, sender, e, rho, canSpace, canTime);
   if (work.memo && resamplesItsFrames(link)) work.memo->keep();
   return link;
 }
@@ -164,12 +163,8 @@ bool HierarchicalSolver::mayExchangeLight(uint32_t r, uint32_t s, const Element&
   return false;
 }
 
-double HierarchicalSolver::errorInReceiver(const Link& link) const {
-  return double(maxAbs(hierarchy_[link.sender].radiosity)) * link.errorMagnitude();
-}
-
 bool HierarchicalSolver::wantsRefinement(const Link& link) const {
-  return oracle_->mustRefine(errorInReceiver(link), threshold_, brightest_,
+  return oracle_->mustRefine(errorInReceiver(link, hierarchy_), threshold_, brightest_,
                              receiverBudget(link.receiver));
 }
 
@@ -189,7 +184,7 @@ void HierarchicalSolver::collectBudgets() {
   budgets_.assign(hierarchy_.size(), ReceiverBudget{});
   for (const Link& link : links_) {
     if (link.errorMagnitude() == 0) continue;
-    budgets_[link.receiver].totalError += errorInReceiver(link);
+    budgets_[link.receiver].totalError += errorInReceiver(link, hierarchy_);
     budgets_[link.receiver].links += 1;
   }
   const auto down = [&](auto&& self, uint32_t e, double error, uint32_t links) -> void {
@@ -217,7 +212,7 @@ bool HierarchicalSolver::senderTooCoarse(const Link& link) const {
   // receiver's reflectance is looked up only when the bound without it is exceeded.
   // Elements made since the last push-pull are leaves: they have no spread yet.
   if (link.sender >= radiositySpread_.size()) return false;
-  const double bound = double(radiositySpread_[link.sender]) * double(link.formFactor);
+  const double bound = senderSpreadInReceiver(link, radiositySpread_[link.sender]);
   return bound > threshold_ &&
          bound * maxComponent(reflectance_[hierarchy_.faceOf(link.receiver)]) > threshold_;
 }
@@ -435,9 +430,7 @@ void HierarchicalSolver::gather() {
   // The sums are kept in double: a receiver of a thousand links would otherwise round its
   // gathered light by about 1e-6, above what convergence at high reflectance needs.
   gatherSums_.assign(hierarchy_.size(), glm::dvec3(0.0));
-  for (const Link& link : links_)
-    gatherSums_[link.receiver] +=
-        double(link.formFactor) * glm::dvec3(hierarchy_[link.sender].radiosity);
+  for (const Link& link : links_) gatherSums_[link.receiver] += transportedLight(link, hierarchy_);
   overlayCover_.scatter(gatherSums_);
   parallelFor(hierarchy_.size(),
               [&](size_t e) { hierarchy_[uint32_t(e)].gathered = Rgb(gatherSums_[e]); });

@@ -75,8 +75,6 @@ class HierarchicalSolver {
   bool overlaysTake(const Link& link, const Refinement& plan) const;
   Refinement refinementOf(const Link& link) const;
   bool wantsRefinement(const Link& link) const;
-  // |error| times the sender's radiosity: the error the link makes in its receiver.
-  double errorInReceiver(const Link& link) const;
   ReceiverBudget receiverBudget(uint32_t e) const;
   // For oracles that ask: every element's ReceiverBudget at the current radiosities.
   void collectBudgets();

@@ -1,0 +1,43 @@
+// How a link carries light from its sender to its receiver, and the error it makes there: what
+// gather adds to the receiver per link, the error refinement weighs, and the link an oracle's
+// estimate makes. Gather and refinement (hr/hierarchical_solver.h) both go through these
+// functions and nothing else does this arithmetic, so that this is the one unit a richer
+// transport extends: a link carrying a mean and a slope in time (a 2x2 transport between
+// linear time bases), or light between clusters.
+//
+// Today a link transports its sender's mean radiosity with one form factor.
+#pragma once
+
+#include <cstdint>
+
+#include "solver/hr/hierarchy.h"
+#include "solver/hr/link.h"
+
+namespace strad {
+
+struct LinkEstimate;  // hr/oracle.h
+
+// F * B_sender, in double: what gather adds to the receiver's sum.
+inline glm::dvec3 transportedLight(const Link& link, const Hierarchy& hierarchy) {
+  return double(link.formFactor) * glm::dvec3(hierarchy[link.sender].radiosity);
+}
+
+// |error| times the sender's radiosity: the error the link makes in its receiver.
+inline double errorInReceiver(const Link& link, const Hierarchy& hierarchy) {
+  return double(maxAbs(hierarchy[link.sender].radiosity)) * link.errorMagnitude();
+}
+
+// A bound on the light the link misses in its receiver (before the receiver's reflectance) by
+// carrying its sender's mean, `senderSpread` bounding how far the sender's descendants stray
+// from that mean.
+inline double senderSpreadInReceiver(const Link& link, float senderSpread) {
+  return double(senderSpread) * double(link.formFactor);
+}
+
+// The link receiver <- sender of an estimate: its form factor, and as its error the estimate's
+// larger error times the receiver's reflectance, counting only the errors a split can still
+// reduce (in space, in time).
+Link linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,
+                      double receiverReflectance, bool spaceSplittable, bool timeSplittable);
+
+}  // namespace strad
