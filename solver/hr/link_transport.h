@@ -1,7 +1,7 @@
 // How a link carries light from its sender to its receiver, and the error it makes there: what
 // gather adds to the receiver per link, the error refinement weighs, and the link an oracle's
-// estimate makes. Gather and refinement (hr/hierarchical_solver.h) both go through these
-// functions and nothing else does this arithmetic, so that this is the one unit a richer
+// estimate makes. Gather (hr/linear_solve.h) and refinement (hr/refiner.h) both go through
+// these functions and nothing else does this arithmetic, so that this is the one unit a richer
 // transport extends: a link carrying a mean and a slope in time (a 2x2 transport between
 // linear time bases), or light between clusters.
 //

@@ -1,0 +1,59 @@
+// The linear solve of hierarchical radiosity: B = E + rho F B on the links refinement has made
+// so far (docs/formulation.md). A step gathers over every link and push-pulls the hierarchy
+// (a Jacobi step); converge() solves the system with GMRES, its cycles each first removing the
+// residual's uniform part.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "solver/hr/solution.h"
+#include "solver/hr/solve_state.h"
+
+namespace strad {
+
+class LinearSolve {
+ public:
+  // Steps add their gather and push-pull times to `timing`.
+  LinearSolve(SolveState& state, PhaseTimes& timing);
+
+  // Gather over every link: sums F B_sender into each receiver, in link order.
+  void gather();
+  // Push-pull: pushes each element's gathered light down to the leaves, reflected, adds the
+  // emission there (unless !emit) and pulls the leaves' radiosities up; returns the largest
+  // change of a leaf's radiosity.
+  double pushPull(bool emit = true);
+  // Gathers and push-pulls once (with !emit, without the emission: M B alone), a Jacobi step;
+  // returns the largest change of a leaf.
+  double jacobiStep(bool emit = true);
+  // Solves the linear system of the current links with GMRES from the current radiosities
+  // until the change one more step would make is below changeTarget; returns that change.
+  // `scratch` hears the bytes GMRES's vectors hold, before the first cycle, and `cycleDone`
+  // each cycle's change.
+  double converge(const std::function<void(uint64_t)>& scratch,
+                  const std::function<void(double)>& cycleDone);
+  // The change of a step below which the solution has converged, for a largest radiosity.
+  double changeTarget(double largest) const;
+
+  uint64_t iterations() const { return iterations_; }
+  // Accounted bytes of gather's sums.
+  uint64_t bytes() const { return gatherSums_.size() * sizeof(glm::dvec3); }
+
+ private:
+  Rgb pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain, const Rgb& down, bool emit,
+               double& maxChange);
+  // Leaves' radiosities to and from GMRES's vectors, and the pull of leaves to their parents.
+  void collectLeaves();
+  void setLeaves(const std::vector<double>& x);
+  void getLeaves(std::vector<double>& x) const;
+  Rgb pull(uint32_t e, uint32_t face, const ParamPolygon& domain);
+
+  SolveState& state_;
+  PhaseTimes& timing_;
+  std::vector<glm::dvec3> gatherSums_;  // per element, gather's sums in double
+  std::vector<uint32_t> leaves_;        // of the partition, in element order, for GMRES
+  uint64_t iterations_ = 0;
+};
+
+}  // namespace strad
