@@ -21,6 +21,7 @@ void addWindow(Solution& solution, const HierarchicalSolver& solver, FrameWindow
   solution.hierarchyBytes = std::max(solution.hierarchyBytes, solver.peakBytes());
   solution.sampleMemoBytes = std::max(solution.sampleMemoBytes, solver.peakSampleMemoBytes());
   solution.converged = solution.converged && solver.converged();
+  solution.precisionLimited = solution.precisionLimited || solver.precisionLimited();
   solution.lastChange = std::max(solution.lastChange, solver.lastChange());
   // Each frame from the leaves whose time range holds it.
   for (int k = window.begin; k < window.end; ++k) solution.addFrame(solver.objectRadiosity(k));

@@ -40,6 +40,16 @@ void ProgressBar::update(const ProgressReport& report) {
 
 void warnIfNotConverged(const Solution& solution, const std::string& what) {
   if (solution.converged) return;
+  if (solution.precisionLimited) {
+    std::fprintf(stderr,
+                 "warning: %s: the %s solve stopped where single precision no longer moves the "
+                 "radiosity (its last step changed it by %.2g of the largest, more than "
+                 "--tolerance %g allows at this reflectance); the report says \"converged\": "
+                 "false, \"precision_limited\": true\n",
+                 what.c_str(), modeName(solution.mode), solution.lastChange,
+                 solution.settings.tolerance);
+    return;
+  }
   std::fprintf(stderr,
                "warning: %s: the %s solve stopped at --max-iterations %d before converging "
                "(its last step changed the radiosity by %.2g of the largest); the report says "

@@ -61,7 +61,7 @@ void HierarchicalSolver::solve(const Progress& progress) {
   // Each pass refines the links that ask for it at the current radiosities, then solves: one
   // step while links are still being made, to convergence once a pass made none. A pass that
   // refines nothing at a converged solution ends the solve.
-  bool solved = false;
+  bool solved = false, withinTolerance = false;
   while (linearSolve_.iterations() < uint64_t(state_.settings.maxIterations)) {
     refiner_.beginPass(largestRadiosity());
     phase = Clock::now();
@@ -70,11 +70,13 @@ void HierarchicalSolver::solve(const Progress& progress) {
     timing_.refine_s += secondsSince(phase);
     noteBytes();
     if (refined == 0 && solved) {
-      converged_ = true;
+      converged_ = withinTolerance;
+      precisionLimited_ = !withinTolerance;
       break;
     }
     const double change = refined > 0 ? linearSolve_.jacobiStep() : converge();
     solved = change <= linearSolve_.changeTarget(largestRadiosity());
+    withinTolerance = linearSolve_.withinTolerance(change, largestRadiosity());
     noteChange(change);
   }
   refiner_.endSolve();

@@ -37,7 +37,12 @@ class HierarchicalSolver {
   const std::vector<Link>& links() const { return state_.links; }
   const PhaseTimes& timing() const { return timing_; }
   Counts counts() const;
+  // Whether the solve ended at a step whose change is within --tolerance: not at the iteration
+  // cap, nor stagnant at single precision (precisionLimited).
   bool converged() const { return converged_; }
+  // Whether the solve stopped because single precision could not show the change --tolerance
+  // asks at this reflectance: the stored radiosities stopped moving short of it.
+  bool precisionLimited() const { return precisionLimited_; }
   // The last step's largest change, relative to the largest radiosity.
   double lastChange() const { return lastChange_; }
   // Accounted bytes of the elements and links held now.
@@ -71,7 +76,7 @@ class HierarchicalSolver {
   LinearSolve linearSolve_;
   uint64_t passes_ = 0;
   uint64_t peakBytes_ = 0;
-  bool converged_ = false;
+  bool converged_ = false, precisionLimited_ = false;
   double lastChange_ = 0;
   Progress progress_;
 };

@@ -154,11 +154,18 @@ double LinearSolve::jacobiStep(bool emit) {
   return change;
 }
 
+double LinearSolve::toleranceTarget(double largest) const {
+  return state_.settings.tolerance * largest * (1 - state_.maxReflectance);
+}
+
+bool LinearSolve::withinTolerance(double change, double largest) const {
+  const double resolution = 0.5 * std::numeric_limits<float>::epsilon() * largest;
+  return change <= toleranceTarget(largest) && toleranceTarget(largest) >= resolution;
+}
+
 double LinearSolve::changeTarget(double largest) const {
-  // The error left after a step is at most its change / (1 - rho) (the step contracts by the
-  // largest reflectance); single precision storage bounds how small the change can get.
   const double floor = 4 * std::numeric_limits<float>::epsilon() * largest;
-  return std::max(state_.settings.tolerance * largest * (1 - state_.maxReflectance), floor);
+  return std::max(toleranceTarget(largest), floor);
 }
 
 double LinearSolve::converge(const std::function<void(uint64_t)>& scratch,

@@ -33,14 +33,23 @@ class LinearSolve {
   // each cycle's change.
   double converge(const std::function<void(uint64_t)>& scratch,
                   const std::function<void(double)>& cycleDone);
-  // The change of a step below which the solution has converged, for a largest radiosity.
+  // The change below which the iteration stops: toleranceTarget, or where that is smaller, 4
+  // float epsilons of the largest, where single precision storage stops the steps.
   double changeTarget(double largest) const;
+  // Whether a step's change certifies the tolerance: it is within toleranceTarget, and that is
+  // no finer than the half float epsilon of the largest below which a stored radiosity cannot
+  // move. At rho near 1 the steps stall there with a change of 0 (B = 2^23 at rho 0.9999999),
+  // while the error they leave is up to that resolution / (1 - rho).
+  bool withinTolerance(double change, double largest) const;
 
   uint64_t iterations() const { return iterations_; }
   // Accounted bytes of gather's sums.
   uint64_t bytes() const { return gatherSums_.size() * sizeof(glm::dvec3); }
 
  private:
+  // The change of a step below which the error it leaves is within --tolerance, for a largest
+  // radiosity: tolerance x largest x (1 - rho), the step contracting by the largest reflectance.
+  double toleranceTarget(double largest) const;
   Rgb pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain, const Rgb& down, bool emit,
                double& maxChange);
   // Leaves' radiosities to and from GMRES's vectors, and the pull of leaves to their parents.

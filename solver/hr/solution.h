@@ -108,6 +108,9 @@ struct Solution {
   // relative to the largest radiosity (of any frame in static mode).
   bool converged = true;
   double lastChange = 0;
+  // Whether a solve stopped short of --tolerance because single precision storage could not
+  // show a smaller change (HierarchicalSolver::precisionLimited); not converged then.
+  bool precisionLimited = false;
   std::vector<ObjectRadiosity> objects;
 
   // Appends a frame: every object's mean radiosity at it, in the objects' order.

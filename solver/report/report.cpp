@@ -47,6 +47,7 @@ nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
                       {"memory", memoryToJson(solution)},
                       {"counts", solution.counts},
                       {"converged", solution.converged},
+                      {"precision_limited", solution.precisionLimited},
                       {"last_change", solution.lastChange},
                       {"objects", solution.objects}};
   if (solution.settings.given) j["default_settings"] = defaultSettingKeys(solution.settings);
@@ -66,6 +67,9 @@ Solution readSolution(const JsonCursor& c) {
   readMemory(c["memory"], solution);
   solution.counts = readCounts(c["counts"]);
   solution.converged = c["converged"].boolean();
+  // Absent from reports written before it was recorded.
+  if (const auto limited = c.find("precision_limited"))
+    solution.precisionLimited = limited->boolean();
   solution.lastChange = c["last_change"].number();
   solution.objects = readObjects(c["objects"], solution.frames);
   return solution;
