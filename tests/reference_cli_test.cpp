@@ -8,42 +8,22 @@
 #include "solver/analysis/evaluation_grid.h"
 #include "solver/report/reference_report.h"
 #include "solver/report/sweep_report.h"
-#include "tests/support.h"
+#include "tests/cli_checks.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace strad;
+using test::quoted;
+using test::readJson;
+using test::requireBadInput;
+using test::requireSuccess;
 using test::Run;
-using test::runStrad;
 using test::TempDir;
 
 namespace {
 
 const std::string kSquares = test::sceneFile("analytic/parallel-squares.json");
 const std::string kBlocker = test::sceneFile("analytic/blocker-passing.json");
-
-std::string quoted(const fs::path& path) {
-  return "'" + path.string() + "'";
-}
-
-json readJson(const fs::path& path) {
-  return json::parse(test::readFile(path));
-}
-
-Run requireSuccess(const std::string& arguments, const TempDir& dir) {
-  const Run run = runStrad(arguments, dir);
-  INFO("strad " << arguments << "\nstderr: " << run.err);
-  REQUIRE(run.exitCode == 0);
-  return run;
-}
-
-void requireBadInput(const std::string& arguments, const std::string& named, const TempDir& dir) {
-  const Run run = runStrad(arguments, dir);
-  INFO("strad " << arguments << "\nstderr: " << run.err);
-  REQUIRE(run.exitCode == 2);
-  CHECK(run.errLines() == 1);
-  CHECK(run.err.find("error: " + named) == 0);
-}
 
 // The point-to-parallel-square form factor under a receiver point 1 m above the unit emitter,
 // as four rectangles with a corner under the point (Howell's catalogue, case B-3).

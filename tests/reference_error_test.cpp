@@ -130,3 +130,16 @@ TEST_CASE("a grid by spacing spreads points by area", "[reference-error]") {
   // Never fewer than 2 per side.
   CHECK(EvaluationGrid::withSpacing(scene, 100.0).points().size() == 2 * 4);
 }
+
+TEST_CASE("against a black reference flicker is 0 for a still solution and 1 for a changing one",
+          "[reference-error]") {
+  const HandMade h;
+  const GridFrames black = h.mapped(h.reference(3), [](Rgb, int) { return Rgb(0.0f); });
+  const GridFrames lit = h.mapped(black, [](Rgb, int) { return Rgb(0.4f); });
+  CHECK(errorAgainstReference(h.grid, black, black).flicker == 0);
+  CHECK(errorAgainstReference(h.grid, black, lit).flicker == 0);
+  CHECK(errorAgainstReference(h.grid, black, lit).error.max == 1);
+  // Lit at the first frame only: the first pair changes (1), the second does not (0).
+  const GridFrames flash = h.mapped(black, [](Rgb, int k) { return Rgb(k == 0 ? 0.4f : 0.0f); });
+  CHECK(errorAgainstReference(h.grid, black, flash).flicker == Approx(std::sqrt(0.5)));
+}

@@ -1,7 +1,6 @@
 #include "solver/analysis/reference_error.h"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace strad {
@@ -33,10 +32,8 @@ double flicker(const EvaluationGrid& grid, const std::vector<std::vector<Rgb>>& 
       difference += points[i].weight * squaredNorm(change - (r1 - r0));
       norm += points[i].weight * (squaredNorm(r0) + squaredNorm(r1)) / 2;
     }
-    const double pair = norm > 0         ? difference / norm
-                        : difference > 0 ? std::numeric_limits<double>::infinity()
-                                         : 0.0;
-    sumOfSquares += pair;
+    // Against a black reference at both frames, as RelativeRms: any change is all error.
+    sumOfSquares += norm > 0 ? difference / norm : difference > 0 ? 1.0 : 0.0;
     ++pairs;
   }
   return pairs ? std::sqrt(sumOfSquares / double(pairs)) : 0.0;

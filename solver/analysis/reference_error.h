@@ -18,7 +18,9 @@ struct ReferenceError {
   // frames (j, j+1), sqrt(sum w |dB - dR|^2 / sum w (|R_j|^2 + |R_j+1|^2) / 2), with dB and dR
   // the changes of the solution and of the reference from frame j to j+1; then the RMS over the
   // pairs. 0 for a steady bias (B = R + c), 2x for a solution alternating R (1 +- x) about a
-  // still reference; 0 with fewer than two reference frames.
+  // still reference; 0 with fewer than two reference frames. A pair whose reference is black at
+  // both frames counts as RelativeRms counts a black reference: 0 when the solution does not
+  // change between them, 1 (all error) when it does.
   double flicker = 0;
 };
 
