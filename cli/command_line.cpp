@@ -28,6 +28,13 @@ void CommandLine::addSwitch(std::string flag, std::string help, bool* target) {
   options_.push_back({std::move(flag), "", std::move(help), {}, target});
 }
 
+std::vector<std::string> CommandLine::givenFlags() const {
+  std::vector<std::string> flags;
+  for (const Option& option : options_)
+    if (option.seen) flags.push_back(option.flag);
+  return flags;
+}
+
 CommandLine::Option* CommandLine::find(const std::string& flag) {
   for (Option& option : options_)
     if (option.flag == flag) return &option;

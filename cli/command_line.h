@@ -34,6 +34,9 @@ class CommandLine {
 
   std::string helpText() const;
 
+  // The flags parse() saw, in the order they were declared.
+  std::vector<std::string> givenFlags() const;
+
  private:
   struct Option {
     std::string flag, valueName, help;

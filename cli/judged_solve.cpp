@@ -1,5 +1,7 @@
 #include "cli/judged_solve.h"
 
+#include <iostream>
+
 #include "baseline/solve.h"
 #include "cli/progress_bar.h"
 #include "solver/report/resource_usage.h"
@@ -21,7 +23,15 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene)
     : file(path),
       reference(readReference(JsonDocument(path, kReferenceFormat), scene)),
       grid(EvaluationGrid::withSpacing(scene, reference.gridSpacing)),
-      summary(referenceSummaryToJson(reference, path)) {}
+      summary(referenceSummaryToJson(reference, path)) {
+  // Still a fixed solution to measure against, but not the converged answer errors are meant
+  // to be measured against: the reports say "converged": false under "reference".
+  if (!reference.converged)
+    std::cerr << "warning: " << path
+              << ": the reference did not converge (a frame of it or of its self-error's solves "
+                 "stopped at --max-iterations): errors against it are not errors against the "
+                 "converged answer; the report says \"converged\": false under \"reference\"\n";
+}
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {
   GridFrameSampler sampler(reference.grid, reference.reference.samples.frames);

@@ -2,6 +2,7 @@
 // [--report FILE]: a converged frame-by-frame solution at every Nth frame on an evaluation
 // grid, with its self-error (SPEC section 5).
 
+#include <cmath>
 #include <iostream>
 
 #include "baseline/frame_by_frame.h"
@@ -10,6 +11,7 @@
 #include "cli/solver_options.h"
 #include "solver/analysis/reference_error.h"
 #include "solver/report/reference_report.h"
+#include "solver/scene/placement.h"
 #include "solver/util/error.h"
 #include "solver/util/timer.h"
 
@@ -63,12 +65,41 @@ GridFrames solveReferenceFrames(const Scene& scene, const SolverSettings& settin
   return sampler.finish();
 }
 
+// `settings` resolved (both forms of the smallest area set), eps and the smallest area times
+// `factor`.
 SolverSettings coarsened(SolverSettings settings, double factor) {
   settings.eps = *settings.eps * factor;
-  // Either form of the smallest area (the other is derived from it).
   settings.minArea *= factor;
   settings.minAreaFraction *= factor;
   return settings;
+}
+
+// The flag that set the smallest area, or `otherwise` when it is the reference's default.
+std::string areaFlag(const SolverSettings& settings, const std::string& otherwise) {
+  if (settings.given->count("min_area")) return "--min-area";
+  if (settings.given->count("min_area_fraction")) return "--min-area-fraction";
+  return otherwise;
+}
+
+// The self-error's coarsest solve multiplies eps and the smallest area by the factor squared:
+// refused before any solving when that leaves it no settings a solve can have (a number beyond
+// a double, an element larger than the whole scene, as --min-area-fraction refuses).
+void checkCoarsestSettings(const SolverSettings& resolved, double factor) {
+  const double square = factor * factor;
+  const std::string why =
+      "the self-error's coarsest solve multiplies eps and the smallest area "
+      "by --coarser-factor squared";
+  if (!std::isfinite(square))
+    throw InputError("--coarser-factor",
+                     formatNumber(factor) + " squared overflows a double: " + why);
+  if (!std::isfinite(*resolved.eps * square))
+    throw InputError("--eps", formatNumber(*resolved.eps) + " times " + formatNumber(square) +
+                                  " overflows a double: " + why);
+  if (!(resolved.minAreaFraction * square < 1))
+    throw InputError(areaFlag(resolved, "--coarser-factor"),
+                     "the smallest area, " + formatNumber(resolved.minArea) + " m^2, times " +
+                         formatNumber(square) + " is not below the scene's total area: " + why +
+                         ", which must stay below it");
 }
 
 Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
@@ -76,9 +107,10 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
   r.scene = scene.name;
   r.sceneHash = scene.contentHash;
   r.animationFrames = scene.animation.frames;
-  r.settings = plan.settings;
+  r.settings = resolveSettings(plan.settings, Mode::FrameByFrame, Placement(scene));
+  checkCoarsestSettings(r.settings, plan.coarserFactor);
   r.gridSpacing = plan.gridSpacing;
-  r.coarserSettings = coarsened(plan.settings, plan.coarserFactor);
+  r.coarserSettings = coarsened(r.settings, plan.coarserFactor);
   r.coarsestSettings = coarsened(r.coarserSettings, plan.coarserFactor);
   std::vector<int> frames;
   for (int k = 0; k < scene.animation.frames; k += plan.stride) frames.push_back(k);
@@ -88,20 +120,20 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
     ProgressBar bar;
     int done = 0;
     const int total = 3 * int(frames.size());
-    bool coarserConverged = true;
     r.samples = solveReferenceFrames(scene, r.settings, grid, frames, bar, done, total,
                                      r.solveSeconds, r.converged);
     coarser = solveReferenceFrames(scene, r.coarserSettings, grid, frames, bar, done, total,
-                                   r.coarserSeconds, coarserConverged);
+                                   r.coarserSeconds, r.converged);
     coarsest = solveReferenceFrames(scene, r.coarsestSettings, grid, frames, bar, done, total,
-                                    r.coarsestSeconds, coarserConverged);
+                                    r.coarsestSeconds, r.converged);
   }
   const ReferenceError self = errorAgainstReference(grid, r.samples, coarser);
   r.selfError = self.error;
   r.smoothSelfError = self.smoothError;
   r.coarsestError = errorAgainstReference(grid, r.samples, coarsest).error;
   if (!r.converged)
-    std::cerr << "warning: a reference frame stopped at --max-iterations before converging\n";
+    std::cerr << "warning: a frame of the reference or of its self-error's solves stopped at "
+                 "--max-iterations before converging; the reference says \"converged\": false\n";
   return r;
 }
 
@@ -145,6 +177,8 @@ int runReferenceCommand(const Arguments& arguments) {
                         });
   addSolverOptions(commandLine, &plan.settings);
   if (!commandLine.parse(arguments)) return 0;
+  // --min-area-fraction replaces the default smallest area as --min-area does.
+  if (plan.settings.given->count("min_area_fraction")) plan.settings.minArea = 0;
   // One line: some 400,000 numbers, which indentation would put one a line.
   solveAndReport(
       scenePath, plan.settings, destination,

@@ -2,6 +2,9 @@
 // [--oracle LIST] [--report FILE], or --collect RUN[,RUN...]: runs judged against a reference,
 // with each mode's Pareto front and the equal-error speedups (SPEC section 5).
 
+#include <algorithm>
+#include <array>
+#include <map>
 #include <optional>
 
 #include "cli/commands.h"
@@ -65,13 +68,50 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
                    "\"; a sweep collects solve reports (static or spacetime)");
   const JsonCursor accuracy = c["accuracy"];
   const JsonCursor judgedBy = accuracy["reference"];
-  if (resultSettingsKey(readSettings(judgedBy["settings"])) !=
-          resultSettingsKey(reference.reference.settings) ||
-      judgedBy["frames"].value() != nlohmann::json(reference.reference.samples.frames) ||
-      judgedBy["scene_hash"].string() != reference.reference.sceneHash)
+  const Reference& r = reference.reference;
+  if (resultSettingsKey(readSettings(judgedBy["settings"])) != resultSettingsKey(r.settings) ||
+      judgedBy["frames"].value() != nlohmann::json(r.samples.frames) ||
+      judgedBy["scene_hash"].string() != r.sceneHash)
     judgedBy.fail("judged against another reference than " + reference.file);
-  return {readSolution(c), readAccuracy(accuracy)};
+  // The same reference values sampled on another grid would be another reference.
+  const JsonCursor spacing = judgedBy["grid_spacing_m"];
+  if (spacing.number() != r.gridSpacing)
+    spacing.fail("is " + spacing.value().dump() + " but " + reference.file + "'s grid is " +
+                 formatNumber(r.gridSpacing) + " m: errors on another evaluation grid");
+  return {readSolution(c), readAccuracy(accuracy, r.samples.frames.size())};
 }
+
+// Each run once: collecting a run twice, or two runs of the same mode and settings (all but
+// threads), is refused naming the second file.
+std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const Scene& scene,
+                                  const LoadedReference& reference) {
+  std::vector<SweepRun> runs;
+  std::map<std::string, std::string> fileOf;  // by runKey
+  for (const std::string& path : paths) {
+    SweepRun run = readJudgedReport(path, scene, reference);
+    const auto [first, added] = fileOf.emplace(runKey(run.solution), path);
+    if (!added)
+      throw InputError(path + ":/settings", "the same mode and settings as " + first->second +
+                                                "'s run: a sweep holds each run once");
+    runs.push_back(std::move(run));
+  }
+  return runs;
+}
+
+// A list flag's items (parseList), each once: a sweep solves or collects each combination once,
+// so an item given twice is refused, naming the flag and the item (`show` writes it).
+template <typename Parse, typename Show>
+auto parseDistinctList(const std::string& flag, const std::string& text, Parse parseItem,
+                       Show show) {
+  const auto items = parseList(flag, text, parseItem);
+  for (auto item = items.begin(); item != items.end(); ++item)
+    if (std::find(items.begin(), item, *item) != item)
+      throw InputError(flag, show(*item) + " is given twice: a sweep runs each item once");
+  return items;
+}
+
+// The flags --collect goes with; the others set how runs are solved, which it does not do.
+constexpr std::array kCollectFlags = {"--reference", "--collect", "--error-levels", "--report"};
 
 }  // namespace
 
@@ -95,46 +135,58 @@ int runSweepCommand(const Arguments& arguments) {
   addReferenceOption(commandLine, &plan.referencePath,
                      "the strad-reference/1 file of SCENE (required)");
   const auto text = [](const std::string&, const std::string& item) { return item; };
+  const auto oracle = [](const std::string& flag, const std::string& item) {
+    return parseChoice(flag, item, knownOracleNames());
+  };
+  const auto name = [](Mode mode) { return std::string(modeName(mode)); };
+  const auto number = [](double x) { return formatNumber(x); };
+  const auto itself = [](const std::string& item) { return item; };
   commandLine.addOption(
       "--modes", "LIST", "static, spacetime or both (default static,spacetime)",
-      [&](const std::string& v) { plan.modes = parseList("--modes", v, parseMode); });
+      [&](const std::string& v) { plan.modes = parseDistinctList("--modes", v, parseMode, name); });
   commandLine.addOption(
       "--eps", "LIST",
-      epsHelp() + "; the values to sweep, each >= 0 (default " + epsDefaultHelp() + ")",
-      [&](const std::string& v) { plan.eps = parseList("--eps", v, parseNonNegativeNumber); });
-  commandLine.addOption("--min-area", "LIST",
-                        "smallest element areas to sweep, m^2, each > 0 (default: the default "
-                        "fraction of the scene's total area, --min-area-fraction's)",
-                        [&](const std::string& v) {
-                          plan.minAreas = parseList("--min-area", v, parsePositiveNumber);
-                        });
-  commandLine.addOption(
-      "--oracle", "LIST",
-      "oracles to sweep, among " + oracleNames() + " (default " + SolverSettings{}.oracle + ")",
+      epsHelp() + "; the values to sweep, each >= 0, each once (default " + epsDefaultHelp() + ")",
       [&](const std::string& v) {
-        plan.oracles = parseList("--oracle", v, [](auto& flag, auto& item) {
-          return parseChoice(flag, item, knownOracleNames());
-        });
+        plan.eps = parseDistinctList("--eps", v, parseNonNegativeNumber, number);
       });
-  commandLine.addOption("--error-levels", "LIST",
-                        "errors (max_rel_rms, each > 0) at which to give the equal-error "
-                        "speedup, besides the static default run's (default 0.05,0.1)",
+  commandLine.addOption("--min-area", "LIST",
+                        "smallest element areas to sweep, m^2, each > 0, each once (default: the "
+                        "default fraction of the scene's total area, --min-area-fraction's)",
                         [&](const std::string& v) {
-                          plan.errorLevels = parseList("--error-levels", v, parsePositiveNumber);
+                          plan.minAreas =
+                              parseDistinctList("--min-area", v, parsePositiveNumber, number);
+                        });
+  commandLine.addOption("--oracle", "LIST",
+                        "oracles to sweep, among " + oracleNames() + ", each once (default " +
+                            SolverSettings{}.oracle + ")",
+                        [&](const std::string& v) {
+                          plan.oracles = parseDistinctList("--oracle", v, oracle, itself);
+                        });
+  commandLine.addOption("--error-levels", "LIST",
+                        "errors (max_rel_rms, each > 0, each once) at which to give the "
+                        "equal-error speedup, besides the static default run's (default 0.05,0.1)",
+                        [&](const std::string& v) {
+                          plan.errorLevels =
+                              parseDistinctList("--error-levels", v, parsePositiveNumber, number);
                         });
   commandLine.addOption(
       "--collect", "RUN[,RUN...]",
-      "assemble the sweep from these solve reports (strad solve --reference "
-      "FILE) instead of solving; not with the lists of settings",
-      [&](const std::string& v) { plan.collect = parseList("--collect", v, text); });
+      "assemble the sweep from these solve reports (strad solve --reference FILE), each once, "
+      "instead of solving; only with --reference, --error-levels and --report",
+      [&](const std::string& v) {
+        plan.collect = parseDistinctList("--collect", v, text, itself);
+      });
   addReportOption(commandLine, &destination);
   addConvergenceOptions(commandLine, &plan.settings);
   if (!commandLine.parse(arguments)) return 0;
   if (plan.referencePath.empty()) throw InputError("--reference", "missing (the reference file)");
-  if (plan.collect && (plan.modes || plan.eps || plan.minAreas || plan.oracles))
-    throw InputError("--collect",
-                     "takes the runs' settings from their reports: give no "
-                     "--modes, --eps, --min-area or --oracle with it");
+  if (plan.collect)
+    for (const std::string& flag : commandLine.givenFlags())
+      if (std::find(kCollectFlags.begin(), kCollectFlags.end(), flag) == kCollectFlags.end())
+        throw InputError(flag,
+                         "not with --collect, which takes the runs' settings from their reports "
+                         "and solves nothing");
   std::vector<std::string> inputs = plan.collect.value_or(std::vector<std::string>{});
   inputs.push_back(plan.referencePath);
   refuseInputAsReport(destination, inputs);
@@ -143,8 +195,7 @@ int runSweepCommand(const Arguments& arguments) {
                    const LoadedReference reference(plan.referencePath, scene);
                    std::vector<SweepRun> runs;
                    if (plan.collect) {
-                     for (const std::string& path : *plan.collect)
-                       runs.push_back(readJudgedReport(path, scene, reference));
+                     runs = collectRuns(*plan.collect, scene, reference);
                    } else {
                      runs = solveEveryCombination(scene, plan, reference);
                    }

@@ -67,3 +67,124 @@ TEST_CASE("against a black reference flicker is finite: 1 where the solution cha
   CHECK(flicker > 0);
   CHECK(flicker <= 1);
 }
+
+TEST_CASE("an unconverged reference is used with a warning, and the reports say so",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path reference = makeReference(dir, "reference.json", " --max-iterations 1");
+  REQUIRE(readJson(reference)["converged"] == false);
+  const fs::path sweep = dir / "sweep.json";
+  const Run swept = requireSuccess(
+      sweepAgainst(reference) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
+  CHECK(swept.err.find("warning: " + reference.string() + ": the reference did not converge") !=
+        std::string::npos);
+  CHECK(readJson(sweep)["reference"]["converged"] == false);
+  const fs::path solve = dir / "solve.json";
+  const Run solved = requireSuccess("solve '" + kBlocker + "' --mode static --reference " +
+                                        quoted(reference) + kCoarse + " --report " + quoted(solve),
+                                    dir);
+  CHECK(solved.err.find("the reference did not converge") != std::string::npos);
+  CHECK(readJson(solve)["accuracy"]["reference"]["converged"] == false);
+  // A converged one says so too, without the warning.
+  const fs::path converged = makeReference(dir, "converged.json");
+  const Run quiet = requireSuccess(
+      sweepAgainst(converged) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
+  CHECK(quiet.err.find("warning") == std::string::npos);
+  CHECK(readJson(sweep)["reference"]["converged"] == true);
+}
+
+TEST_CASE("reference refuses coarser settings beyond a double before solving",
+          "[reference][hostile]") {
+  TempDir dir;
+  const std::string reference =
+      "reference '" + kBlocker + "' --stride 3 --report " + quoted(dir / "reference.json");
+  requireBadInput(reference + kCoarse + " --coarser-factor 1e300", "--coarser-factor", dir);
+  requireBadInput(reference + " --eps 1e308 --min-area 0.02", "--eps", dir);
+  requireBadInput(reference + " --eps 0.01 --min-area 1e308", "--min-area", dir);
+  requireBadInput(reference + " --eps 0.01 --min-area-fraction 0.5", "--min-area-fraction", dir);
+  CHECK_FALSE(fs::exists(dir / "reference.json"));
+  // --min-area-fraction replaces the reference's default smallest area.
+  requireSuccess(reference + " --eps 0.01 --min-area-fraction 0.01", dir);
+  const json settings = readJson(dir / "reference.json")["settings"];
+  CHECK(settings["min_area_fraction"] == 0.01);
+  CHECK(settings["min_area"].get<double>() > 0.0005);
+}
+
+TEST_CASE("a reference's values and fields no solve writes are exit 2 naming the field",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path reference = makeReference(dir, "reference.json");
+  const std::string sweep = " --modes static" + kCoarse;
+  for (const auto& [pointer, value] :
+       std::vector<std::pair<std::string, json>>{{"/radiosity/1/7", 1e300},
+                                                 {"/radiosity/0/2", 1e308},
+                                                 {"/radiosity/0/2", 3.5e38},  // beyond a float
+                                                 {"/smooth_radiosity/2/4", 1e300},
+                                                 {"/radiosity/3/5", -0.25},
+                                                 {"/settings/oracle", "oracle-of-delphi"},
+                                                 {"/self_error/coarser_settings/oracle", "nope"},
+                                                 {"/self_error/error/per_frame", json::array()},
+                                                 {"/self_error/coarsest_error/per_frame", {0.1}},
+                                                 {"/timing/total_s", -1}}) {
+    const fs::path bad = edited(reference, dir, "bad.json",
+                                [&](json& j) { j[json::json_pointer(pointer)] = value; });
+    INFO(pointer << " = " << value.dump());
+    requireBadInput(sweepAgainst(bad) + sweep, bad.string() + ":" + pointer, dir);
+    requireBadInput(
+        "solve '" + kBlocker + "' --mode static" + kCoarse + " --reference " + quoted(bad),
+        bad.string() + ":" + pointer, dir);
+  }
+}
+
+TEST_CASE("sweep --collect refuses runs judged on another grid, and collects each run once",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path reference = makeReference(dir, "reference.json");
+  const fs::path wider = makeReference(dir, "wider.json", " --grid-spacing 0.5");
+  const fs::path run = dir / "run.json", other = dir / "other.json";
+  for (const fs::path& judgedBy : {reference, wider})
+    requireSuccess("solve '" + kBlocker +
+                       "' --mode static --eps 0.02 --min-area 0.02 --threads 1 "
+                       "--reference " +
+                       quoted(judgedBy) + " --report " +
+                       quoted(judgedBy == reference ? run : other),
+                   dir);
+  const std::string collect = sweepAgainst(reference) + " --collect ";
+  requireBadInput(collect + quoted(other), other.string() + ":/accuracy/reference/grid_spacing_m",
+                  dir);
+  requireSuccess(collect + quoted(run), dir);
+  requireBadInput(collect + test::quoted(run.string() + "," + run.string()),
+                  "--collect: " + run.string() + " is given twice", dir);
+  // Another file of the same run.
+  fs::copy_file(run, dir / "copy.json");
+  requireBadInput(collect + test::quoted(run.string() + "," + (dir / "copy.json").string()),
+                  (dir / "copy.json").string() + ":/settings", dir);
+}
+
+TEST_CASE("sweep refuses a list item given twice and --collect with solving flags",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path reference = makeReference(dir, "reference.json");
+  const std::string sweep = sweepAgainst(reference);
+  for (const auto& [flag, list, item] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"--eps", "0.001,0.001", "0.001"},
+           {"--eps", "0.01,0.02,1e-2", "0.01"},
+           {"--min-area", "0.02,0.04,0.02", "0.02"},
+           {"--modes", "static,static", "static"},
+           {"--oracle", "bf,volumes,bf", "bf"},
+           {"--error-levels", "0.05,0.05", "0.05"}})
+    requireBadInput(sweep + " " + flag + " " + list, flag + ": " + item + " is given twice", dir);
+  const fs::path run = dir / "run.json";
+  requireSuccess("solve '" + kBlocker + "' --mode static" + kCoarse + " --reference " +
+                     quoted(reference) + " --report " + quoted(run),
+                 dir);
+  for (const std::string flag :
+       {"--threads 1", "--max-iterations 5", "--tolerance 0.01", "--rays 4", "--quadrature-order 2",
+        "--max-memory 1G", "--modes static", "--eps 0.01", "--min-area 0.02", "--oracle bf"})
+    requireBadInput(sweep + " --collect " + quoted(run) + " " + flag,
+                    flag.substr(0, flag.find(' ')) + ": not with --collect", dir);
+  requireSuccess(sweep + " --collect " + quoted(run) + " --error-levels 0.1 --report " +
+                     quoted(dir / "sweep.json"),
+                 dir);
+}

@@ -196,7 +196,7 @@ TEST_CASE("sweep and solve --reference refuse bad input naming the file or flag"
                    dir);
     requireBadInput(sweep + quoted(reference) + " --collect " + quoted(other),
                     other.string() + ":/accuracy", dir);
-    requireBadInput(good + " --collect " + quoted(other), "--collect", dir);
+    requireBadInput(good + " --collect " + quoted(other), "--modes", dir);
   }
   SECTION("a report over the reference or a collected run") {
     requireBadInput(good + " --report " + quoted(reference), reference.string(), dir);

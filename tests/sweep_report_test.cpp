@@ -56,7 +56,7 @@ SweepRun run(Mode mode, double eps, double seconds, double error) {
   r.solution.peakRssBytes = 1 << 20;
   r.solution.peakRssSource = "VmHWM";
   r.accuracy.error = RadiosityDifference::of({error / 2, error});
-  r.accuracy.smoothError = RadiosityDifference::of({error / 3});
+  r.accuracy.smoothError = RadiosityDifference::of({error / 3, error / 2});
   r.accuracy.flicker = error / 4;
   return r;
 }

@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "solver/report/schema.h"
+#include "solver/util/format.h"
 
 namespace strad {
 
@@ -30,6 +32,18 @@ nlohmann::json valuesToJson(const std::vector<std::vector<Rgb>>& frames) {
   return out;
 }
 
+// A radiosity component as the reference's solve held it: a float >= 0. A larger number would
+// be infinite as a float, and its square overflows the error's sums.
+float readComponent(const JsonCursor& c) {
+  const double x = c.number();
+  if (x < 0) c.fail("radiosity must not be negative, found " + c.value().dump());
+  if (x > std::numeric_limits<float>::max())
+    c.fail("is " + c.value().dump() + ", beyond a float (at most " +
+           formatNumber(std::numeric_limits<float>::max()) +
+           "): a reference holds its solve's single-precision radiosity");
+  return float(x);
+}
+
 std::vector<std::vector<Rgb>> readValues(const JsonCursor& c, size_t frames, size_t points) {
   std::vector<std::vector<Rgb>> out;
   const std::vector<JsonCursor> perFrame = c.elements(frames, "frames (one a reference frame)");
@@ -38,8 +52,8 @@ std::vector<std::vector<Rgb>> readValues(const JsonCursor& c, size_t frames, siz
         frame.elements(3 * points, "numbers (r, g, b at each grid point)");
     std::vector<Rgb> values(points);
     for (size_t i = 0; i < points; ++i)
-      values[i] =
-          Rgb(numbers[3 * i].number(), numbers[3 * i + 1].number(), numbers[3 * i + 2].number());
+      values[i] = Rgb(readComponent(numbers[3 * i]), readComponent(numbers[3 * i + 1]),
+                      readComponent(numbers[3 * i + 2]));
     out.push_back(std::move(values));
   }
   return out;
@@ -127,17 +141,17 @@ Reference readReference(const JsonDocument& document, const Scene& scene) {
     grid["points"].fail("the scene's grid at this spacing has " + std::to_string(points) +
                         " points");
   r.converged = c["converged"].boolean();
+  const size_t frames = r.samples.frames.size();
   const JsonCursor self = c["self_error"];
   r.coarserSettings = readSettings(self["coarser_settings"]);
-  r.selfError = readDifference(self["error"]);
-  r.smoothSelfError = readDifference(self["smooth_error"]);
+  r.selfError = readDifference(self["error"], frames);
+  r.smoothSelfError = readDifference(self["smooth_error"], frames);
   r.coarsestSettings = readSettings(self["coarsest_settings"]);
-  r.coarsestError = readDifference(self["coarsest_error"]);
+  r.coarsestError = readDifference(self["coarsest_error"], frames);
   const JsonCursor timing = c["timing"];
-  r.solveSeconds = timing["total_s"].number();
-  r.coarserSeconds = timing["coarser_s"].number();
-  r.coarsestSeconds = timing["coarsest_s"].number();
-  const size_t frames = r.samples.frames.size();
+  r.solveSeconds = timing["total_s"].nonNegativeNumber();
+  r.coarserSeconds = timing["coarser_s"].nonNegativeNumber();
+  r.coarsestSeconds = timing["coarsest_s"].nonNegativeNumber();
   r.samples.radiosity = readValues(c["radiosity"], frames, points);
   r.samples.smooth = readValues(c["smooth_radiosity"], frames, points);
   return r;
@@ -149,7 +163,8 @@ nlohmann::json referenceSummaryToJson(const Reference& r, const std::string& fil
           {"settings", r.settings},
           {"frames", r.samples.frames},
           {"grid_spacing_m", r.gridSpacing},
-          {"self_error", r.selfErrorMax()}};
+          {"self_error", r.selfErrorMax()},
+          {"converged", r.converged}};
 }
 
 }  // namespace strad

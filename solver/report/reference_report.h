@@ -20,7 +20,7 @@ struct Reference {
   SolverSettings settings;
   double gridSpacing = 0;  // m, EvaluationGrid::withSpacing
   GridFrames samples;      // at every stride-th frame
-  bool converged = true;   // every reference frame's solve converged
+  bool converged = true;   // every frame of the reference's and its self-error's solves converged
   // The self-error: the same solve at coarser settings (eps and min area times the factor f)
   // and at coarsest (times f^2), each judged against this one.
   SolverSettings coarserSettings, coarsestSettings;
@@ -55,7 +55,7 @@ nlohmann::json referenceToJson(const Reference& reference, const ReportContext& 
 Reference readReference(const JsonDocument& document, const Scene& scene);
 
 // What a report judged against a reference says about it: file, scene_hash, settings,
-// frames, grid spacing and the self-error.
+// frames, grid spacing, the self-error and whether the reference converged.
 nlohmann::json referenceSummaryToJson(const Reference& reference, const std::string& file);
 
 }  // namespace strad

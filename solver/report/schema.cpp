@@ -1,5 +1,9 @@
 #include "solver/report/schema.h"
 
+#include <algorithm>
+
+#include "solver/hr/oracle.h"
+
 namespace strad {
 
 namespace {
@@ -114,6 +118,12 @@ SolverSettings readSettings(const JsonCursor& c) {
           settings.quadratureOrder >= 1 && settings.quadratureOrder <= kMaxQuadratureOrder,
           "in [1, " + std::to_string(kMaxQuadratureOrder) + "]");
   require("time_samples", settings.timeSamples >= 1, ">= 1");
+  const std::vector<std::string> oracles = knownOracleNames();
+  if (std::find(oracles.begin(), oracles.end(), settings.oracle) == oracles.end()) {
+    std::string known;
+    for (const std::string& name : oracles) known += (known.empty() ? "" : ", ") + name;
+    c["oracle"].fail("is \"" + settings.oracle + "\", not an oracle (known: " + known + ")");
+  }
   // Which were given is a solution's (its default_settings), not known from the values.
   settings.given.reset();
   return settings;
@@ -173,9 +183,9 @@ std::vector<ObjectRadiosity> readObjects(const JsonCursor& c, int frames) {
   return objects;
 }
 
-RadiosityDifference readDifference(const JsonCursor& c) {
+RadiosityDifference readDifference(const JsonCursor& c, size_t frames) {
   std::vector<double> perFrame;
-  for (const JsonCursor& e : c["per_frame"].elements()) {
+  for (const JsonCursor& e : c["per_frame"].elements(frames, "frames (one a reference frame)")) {
     perFrame.push_back(e.number());
     if (perFrame.back() < 0) e.fail("must not be negative");
   }

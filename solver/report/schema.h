@@ -25,8 +25,8 @@ void to_json(nlohmann::json& j, const RadiosityDifference& difference);
 nlohmann::json memoryToJson(const Solution& solution);
 
 // Readers: every key required, of the right type and range (times and counts >= 0, settings as
-// the command line accepts them, areas > 0, radiosity >= 0 at each of `frames` frames); throw
-// InputError naming the file and the JSON pointer.
+// the command line accepts them, a known oracle, areas > 0, radiosity >= 0 at each of `frames`
+// frames); throw InputError naming the file and the JSON pointer.
 // The settings' values; which of them were given is left unknown (given empty).
 SolverSettings readSettings(const JsonCursor& c);
 // The keys of the settings given, from a solution's "default_settings" (those not given).
@@ -36,8 +36,9 @@ Mode readMode(const JsonCursor& c);
 PhaseTimes readTiming(const JsonCursor& c);
 Counts readCounts(const JsonCursor& c);
 std::vector<ObjectRadiosity> readObjects(const JsonCursor& c, int frames);
-// per_frame (each >= 0), with mean, max and p95 recomputed from it.
-RadiosityDifference readDifference(const JsonCursor& c);
+// per_frame (one value >= 0 at each of `frames` reference frames), with mean, max and p95
+// recomputed from it.
+RadiosityDifference readDifference(const JsonCursor& c, size_t frames);
 void readMemory(const JsonCursor& c, Solution& solution);
 
 // One field of a struct, by its report key, for tools that go through them key by key.

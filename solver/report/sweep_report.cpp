@@ -109,7 +109,7 @@ double readNonNegative(const JsonCursor& c) {
   return x;
 }
 
-SweepRun readRun(const JsonCursor& c) {
+SweepRun readRun(const JsonCursor& c, size_t frames) {
   SweepRun run;
   run.solution.mode = readMode(c["mode"]);
   run.solution.settings = readSettings(c["settings"]);
@@ -118,8 +118,8 @@ SweepRun readRun(const JsonCursor& c) {
   run.solution.timing = readTiming(c["timing"]);
   readMemory(c["memory"], run.solution);
   run.solution.counts = readCounts(c["counts"]);
-  run.accuracy.error = readDifference(c["error"]);
-  run.accuracy.smoothError = readDifference(c["smooth_error"]);
+  run.accuracy.error = readDifference(c["error"], frames);
+  run.accuracy.smoothError = readDifference(c["smooth_error"], frames);
   run.accuracy.flicker = readNonNegative(c["flicker"]);
   return run;
 }
@@ -136,6 +136,10 @@ std::string resultSettingsKey(const SolverSettings& settings) {
   for (const auto& [name, value] : namedSettings(settings))
     if (name != kThreadsKey) key += (key.empty() ? "" : " ") + name + "=" + value.dump();
   return key;
+}
+
+std::string runKey(const Solution& solution) {
+  return std::string(modeName(solution.mode)) + " " + resultSettingsKey(solution.settings);
 }
 
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
@@ -171,10 +175,10 @@ json accuracyToJson(const ReferenceError& accuracy, const json& reference,
           {"evaluation_s", evaluationSeconds}};
 }
 
-ReferenceError readAccuracy(const JsonCursor& c) {
+ReferenceError readAccuracy(const JsonCursor& c, size_t frames) {
   ReferenceError accuracy;
-  accuracy.error = readDifference(c["error"]);
-  accuracy.smoothError = readDifference(c["smooth_error"]);
+  accuracy.error = readDifference(c["error"], frames);
+  accuracy.smoothError = readDifference(c["smooth_error"], frames);
   accuracy.flicker = readNonNegative(c["flicker"]);
   return accuracy;
 }
@@ -241,7 +245,11 @@ SweepReport readSweepReport(const JsonDocument& document) {
   const JsonCursor reference = c["reference"];
   sweep.referenceSettings = readSettings(reference["settings"]);
   sweep.referenceSelfError = readNonNegative(reference["self_error"]);
-  for (const JsonCursor& run : c["runs"].elements()) sweep.runs.push_back(readRun(run));
+  const size_t frames = reference["frames"].elements().size();
+  if (frames == 0) reference["frames"].fail("no frame");
+  for (const JsonCursor& run : c["runs"].elements()) sweep.runs.push_back(readRun(run, frames));
+  // strad sweep solves or collects at least one run.
+  if (sweep.runs.empty()) c["runs"].fail("no run: nothing to compare");
   for (const JsonCursor& entry : c["equal_error_speedup"].elements()) {
     SweepLevel level;
     level.level = entry["level"].string();

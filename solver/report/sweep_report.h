@@ -43,13 +43,15 @@ std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
 // (referenceSummaryToJson), "error", "smooth_error", "flicker", "evaluation_s".
 nlohmann::json accuracyToJson(const ReferenceError& accuracy, const nlohmann::json& reference,
                               double evaluationSeconds);
-ReferenceError readAccuracy(const JsonCursor& c);
+// The errors hold one value at each of the reference's `frames` frames.
+ReferenceError readAccuracy(const JsonCursor& c, size_t frames);
 
 nlohmann::json makeSweepReport(const std::vector<SweepRun>& runs, const nlohmann::json& reference,
                                const std::vector<double>& givenLevels, const Scene& scene,
                                const ReportContext& context);
 
-// A strad-sweep/1 document read back: its runs and equal-error entries, every key checked.
+// A strad-sweep/1 document read back: its runs (at least one, with errors at each of the
+// reference's frames) and equal-error entries, every key checked.
 struct SweepReport {
   std::string scene, sceneHash;
   SolverSettings referenceSettings;
@@ -60,7 +62,10 @@ struct SweepReport {
 SweepReport readSweepReport(const JsonDocument& document);
 
 // The run's settings that change its result, as "eps=0.001 min_area=0.004 oracle=bf ...":
-// threads only changes the time. Runs of two sweeps are matched by mode and this key.
+// threads only changes the time.
 std::string resultSettingsKey(const SolverSettings& settings);
+// The mode and resultSettingsKey: a sweep holds one run of each; runs of two sweeps are matched
+// by it.
+std::string runKey(const Solution& solution);
 
 }  // namespace strad
