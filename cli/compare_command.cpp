@@ -1,6 +1,7 @@
 // strad compare BASE NEW [limits]: exit 0 within the limits, 1 on a regression, 2 on bad input.
 
 #include <iostream>
+#include <set>
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
@@ -14,71 +15,80 @@ int runCompareCommand(const Arguments& arguments) {
   ComparisonLimits limits;
   CommandLine commandLine(
       "compare BASE NEW [options]",
-      "Compares two strad-report/1 reports of the same scene (scene_hash) and settings: both\n"
-      "solve reports (of either mode) or both bench reports; or two strad-sweep/1 reports of\n"
-      "the same scene and reference, checking each equal-error speedup (--max-speedup-drop)\n"
-      "and each run's error against the reference (--max-run-error-growth). Prints metric, base, "
-      "new, ratio\n"
-      "and limit for total and per-phase times, memory, counts and the relative RMS difference\n"
-      "of NEW's per-object radiosity against BASE's. Exits 0 when NEW is within the limits, 1\n"
-      "when it regresses, 2 when the reports are unreadable or not comparable. Time differences\n"
-      "under 10 ms and peak RSS differences under 1 MiB never count as regressions; neither do\n"
-      "error differences under 0.001.");
+      "Compares two reports of one kind and of the same scene (scene_hash) and settings: solve\n"
+      "reports (of either mode), bench reports, lifetimes reports (also each table1 share, at\n"
+      "the same energy threshold: --max-table1-drop), or strad-sweep/1 reports of the same\n"
+      "reference (each equal-error speedup, --max-speedup-drop, and each run's error against\n"
+      "the reference, --max-run-error-growth). Prints metric, base, new, ratio and limit for\n"
+      "total and per-phase times, memory, counts and the relative RMS difference of NEW's\n"
+      "per-object radiosity against BASE's. Exits 0 when NEW is within the limits, 1 when it\n"
+      "regresses, 2 when the reports are unreadable or not comparable, or a limit is given\n"
+      "that does not apply to their kind. Time differences under 10 ms and peak RSS\n"
+      "differences under 1 MiB never count as regressions; neither do error differences under\n"
+      "0.001.");
   commandLine.addPositional("BASE", "the reference report", &basePath);
   commandLine.addPositional("NEW", "the report to check against BASE", &newPath);
-  commandLine.addOption("--max-slowdown", "X",
-                        "fail when NEW's total_s exceeds X times BASE's (> 0; default " +
-                            formatNumber(limits.maxSlowdown) + ")",
-                        [&limits](const std::string& v) {
-                          limits.maxSlowdown = parsePositiveNumber("--max-slowdown", v);
-                        });
-  commandLine.addOption(
-      "--max-memory-growth", "X",
-      "fail when NEW's peak_rss_bytes or hierarchy_bytes exceeds X times BASE's (> 0; default " +
-          formatNumber(limits.maxMemoryGrowth) + ")",
-      [&limits](const std::string& v) {
-        limits.maxMemoryGrowth = parsePositiveNumber("--max-memory-growth", v);
-      });
-  commandLine.addOption(
-      "--max-error-growth", "X",
-      "bench reports: fail when NEW's comparison.error.max_rel_rms exceeds X times BASE's "
-      "(> 0; default " +
-          formatNumber(limits.maxErrorGrowth) + ")",
-      [&limits](const std::string& v) {
-        limits.maxErrorGrowth = parsePositiveNumber("--max-error-growth", v);
-      });
-  commandLine.addOption("--max-radiosity-change", "X",
-                        "fail when the relative RMS difference of NEW's radiosity against "
-                        "BASE's exceeds X at any frame (>= 0; default: not checked)",
-                        [&limits](const std::string& v) {
-                          limits.maxRadiosityChange =
-                              parseNonNegativeNumber("--max-radiosity-change", v);
-                        });
-  commandLine.addOption("--max-speedup-drop", "X",
-                        "sweep reports: fail when an equal-error speedup of NEW is below BASE's "
-                        "divided by X (> 0; default " +
-                            formatNumber(limits.maxSpeedupDrop) + ": times are noisy)",
-                        [&limits](const std::string& v) {
-                          limits.maxSpeedupDrop = parsePositiveNumber("--max-speedup-drop", v);
-                        });
-  commandLine.addOption("--max-run-error-growth", "X",
-                        "sweep reports: fail when a run's max_rel_rms against the reference "
-                        "exceeds X times BASE's run at the same settings (> 0; default " +
-                            formatNumber(limits.maxRunErrorGrowth) + ": errors are deterministic)",
-                        [&limits](const std::string& v) {
-                          limits.maxRunErrorGrowth =
-                              parsePositiveNumber("--max-run-error-growth", v);
-                        });
+  // The limits given: each flag, the kinds of report it applies to and their names.
+  struct GivenLimit {
+    std::string flag;
+    std::set<ReportKind> kinds;
+    std::string names;
+  };
+  std::vector<GivenLimit> givenLimits;
+  // Adds FLAG X for the reports of `kinds`: parse(FLAG, X) into *limit.
+  const auto addLimit = [&](const std::string& flag, const std::set<ReportKind>& kinds,
+                            const std::string& help, auto parse, auto* limit) {
+    std::string names;
+    for (ReportKind kind : kinds)
+      names += (names.empty() ? "" : ", ") + std::string(reportKindName(kind));
+    commandLine.addOption(flag, "X", names + " reports: " + help,
+                          [&givenLimits, flag, kinds, names, parse, limit](const std::string& v) {
+                            *limit = parse(flag, v);
+                            givenLimits.push_back({flag, kinds, names});
+                          });
+  };
+  const std::set<ReportKind> solves = {ReportKind::Solve, ReportKind::Bench, ReportKind::Lifetimes};
+  const auto defaultIs = [](double limit) { return "; default " + formatNumber(limit); };
+  addLimit(
+      "--max-slowdown", solves,
+      "fail when NEW's total_s exceeds X times BASE's (> 0" + defaultIs(limits.maxSlowdown) + ")",
+      parsePositiveNumber, &limits.maxSlowdown);
+  addLimit("--max-memory-growth", solves,
+           "fail when NEW's peak_rss_bytes or hierarchy_bytes exceeds X times BASE's (> 0" +
+               defaultIs(limits.maxMemoryGrowth) + ")",
+           parsePositiveNumber, &limits.maxMemoryGrowth);
+  addLimit("--max-error-growth", {ReportKind::Bench},
+           "fail when NEW's comparison.error.max_rel_rms exceeds X times BASE's (> 0" +
+               defaultIs(limits.maxErrorGrowth) + ")",
+           parsePositiveNumber, &limits.maxErrorGrowth);
+  addLimit("--max-radiosity-change", solves,
+           "fail when the relative RMS difference of NEW's radiosity against BASE's exceeds X at "
+           "any frame (>= 0; default: not checked)",
+           parseNonNegativeNumber, &limits.maxRadiosityChange);
+  addLimit("--max-table1-drop", {ReportKind::Lifetimes},
+           "fail when a table1 share of NEW is below BASE's minus X (>= 0" +
+               defaultIs(limits.maxTable1Drop) + ": shares are deterministic)",
+           parseNonNegativeNumber, &limits.maxTable1Drop);
+  addLimit("--max-speedup-drop", {ReportKind::Sweep},
+           "fail when an equal-error speedup of NEW is below BASE's divided by X (> 0" +
+               defaultIs(limits.maxSpeedupDrop) + ": times are noisy)",
+           parsePositiveNumber, &limits.maxSpeedupDrop);
+  addLimit("--max-run-error-growth", {ReportKind::Sweep},
+           "fail when a run's max_rel_rms against the reference exceeds X times BASE's run at the "
+           "same settings (> 0" +
+               defaultIs(limits.maxRunErrorGrowth) + ": errors are deterministic)",
+           parsePositiveNumber, &limits.maxRunErrorGrowth);
   if (!commandLine.parse(arguments)) return 0;
 
   const std::vector<std::string> formats = {kReportFormat, kSweepFormat};
   const JsonDocument base(basePath, formats), current(newPath, formats);
-  if (base.format() != current.format())
-    current.root()["format"].fail("is \"" + current.format() + "\" but BASE is \"" + base.format() +
-                                  "\"");
-  const Comparison comparison = base.format() == kSweepFormat
-                                    ? compareSweeps(base, current, limits)
-                                    : compareReports(base, current, limits);
+  const ReportKind kind = sameKind(base, current);
+  for (const GivenLimit& limit : givenLimits)
+    if (!limit.kinds.count(kind))
+      throw InputError(limit.flag, std::string("does not apply to ") + reportKindName(kind) +
+                                       " reports (only to " + limit.names +
+                                       "): compare would not check it");
+  const Comparison comparison = compareReports(base, current, limits);
   std::cout << formatComparison(comparison) << std::flush;
   return comparison.regressed() ? 1 : 0;
 }

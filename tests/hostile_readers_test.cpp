@@ -93,6 +93,91 @@ TEST_CASE("an unconverged reference is used with a warning, and the reports say 
   CHECK(readJson(sweep)["reference"]["converged"] == true);
 }
 
+TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field or the flag",
+          "[cli][hostile]") {
+  TempDir dir;
+  const fs::path solve = dir / "solve.json", lifetimes = dir / "lifetimes.json",
+                 sweep = dir / "sweep.json";
+  requireSuccess("solve '" + kBlocker + "' --mode static" + kCoarse + " --report " + quoted(solve),
+                 dir);
+  requireSuccess("lifetimes '" + kBlocker + "'" + kCoarse + " --report " + quoted(lifetimes), dir);
+  const fs::path reference = makeReference(dir, "reference.json");
+  requireSuccess(sweepAgainst(reference) +
+                     " --eps 0.02,0.01 --min-area 0.02 --threads 1 --report " + quoted(sweep),
+                 dir);
+  const auto compare = [](const fs::path& base, const fs::path& current) {
+    return "compare " + quoted(base) + " " + quoted(current);
+  };
+
+  SECTION("a sweep without runs, or without one of BASE's") {
+    const fs::path empty =
+        edited(sweep, dir, "empty.json", [](json& j) { j["runs"] = json::array(); });
+    requireBadInput(compare(sweep, empty), empty.string() + ":/runs: no run", dir);
+    requireBadInput(compare(empty, sweep), empty.string() + ":/runs: no run", dir);
+    const fs::path other = edited(sweep, dir, "other.json", [](json& j) {
+      for (json& run : j["runs"]) run["settings"]["eps"] = 0.5;
+    });
+    requireBadInput(compare(sweep, other), other.string() + ":/runs: has none of BASE's runs", dir);
+  }
+  SECTION("reports of different kinds") {
+    const Run run = requireBadInput(compare(solve, lifetimes), lifetimes.string() + ":/mode", dir);
+    CHECK(run.err.find("is a lifetimes report but BASE is a solve report") != std::string::npos);
+    requireBadInput(compare(lifetimes, solve), solve.string() + ":/mode: is a solve report", dir);
+    requireBadInput(compare(sweep, solve), solve.string() + ":/format: is a solve report", dir);
+    requireBadInput(compare(solve, sweep), sweep.string() + ":/format: is a sweep report", dir);
+  }
+  SECTION("lifetimes reports: table1 compared, at one energy threshold") {
+    const Run same = requireSuccess(compare(lifetimes, lifetimes), dir);
+    CHECK(same.out.find("table1.direct_constant_fraction at 0.01") != std::string::npos);
+    CHECK(same.out.find("table1.indirect_constant_fraction at 0.01") != std::string::npos);
+    const fs::path base = edited(lifetimes, dir, "base.json", [](json& j) {
+      j["table1"]["direct_constant_fraction"] = 0.6;
+      j["sensitivity"][0]["table1"]["direct_constant_fraction"] = 0.6;
+    });
+    const fs::path dropped = edited(lifetimes, dir, "dropped.json", [](json& j) {
+      j["table1"]["direct_constant_fraction"] = 0.4;
+      j["sensitivity"][0]["table1"]["direct_constant_fraction"] = 0.4;
+    });
+    const Run regressed = runStrad(compare(base, dropped), dir);
+    CHECK(regressed.exitCode == 1);
+    CHECK(regressed.out.find("REGRESSION") != std::string::npos);
+    CHECK(runStrad(compare(base, dropped) + " --max-table1-drop 0.25", dir).exitCode == 0);
+    const fs::path threshold = edited(lifetimes, dir, "threshold.json", [](json& j) {
+      j["energy_threshold"] = 0.05;
+      j["sensitivity"][0]["energy_threshold"] = 0.05;
+    });
+    requireBadInput(compare(lifetimes, threshold), threshold.string() + ":/energy_threshold", dir);
+    const fs::path beyond = edited(lifetimes, dir, "beyond.json", [](json& j) {
+      j["table1"]["indirect_constant_fraction"] = 1.5;
+    });
+    requireBadInput(compare(lifetimes, beyond),
+                    beyond.string() + ":/table1/indirect_constant_fraction", dir);
+  }
+  SECTION("limits that do not apply to the reports' kind") {
+    for (const auto& [flag, report] :
+         std::vector<std::pair<std::string, fs::path>>{{"--max-speedup-drop", solve},
+                                                       {"--max-run-error-growth", lifetimes},
+                                                       {"--max-error-growth", solve},
+                                                       {"--max-table1-drop", solve},
+                                                       {"--max-slowdown", sweep},
+                                                       {"--max-memory-growth", sweep},
+                                                       {"--max-radiosity-change", sweep}}) {
+      const Run run = requireBadInput(compare(report, report) + " " + flag + " 2", flag, dir);
+      CHECK(run.err.find("does not apply to") != std::string::npos);
+    }
+    requireSuccess(compare(solve, solve) + " --max-slowdown 2 --max-radiosity-change 0.1", dir);
+    requireSuccess(compare(sweep, sweep) + " --max-speedup-drop 2", dir);
+  }
+  SECTION("a run's provenance of the wrong type") {
+    const fs::path commit =
+        edited(solve, dir, "commit.json", [](json& j) { j["run"]["git_commit"] = 5; });
+    requireBadInput(compare(solve, commit), commit.string() + ":/run/git_commit", dir);
+    const fs::path machine =
+        edited(solve, dir, "machine.json", [](json& j) { j["run"]["machine"] = "host"; });
+    requireBadInput(compare(machine, solve), machine.string() + ":/run/machine", dir);
+  }
+}
+
 TEST_CASE("reference refuses coarser settings beyond a double before solving",
           "[reference][hostile]") {
   TempDir dir;

@@ -1,11 +1,13 @@
 #include "solver/report/comparison.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "solver/report/report.h"
 #include "solver/report/schema.h"
+#include "solver/report/sweep_report.h"
 #include "solver/util/error.h"
 #include "solver/util/format.h"
 
@@ -95,6 +97,66 @@ void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
   }
 }
 
+// A share of table1 (lifetimes reports), in [0, 1].
+double readShare(const JsonCursor& c) {
+  const double share = c.number();
+  if (share < 0 || share > 1) c.fail("must lie in [0, 1], found " + c.value().dump());
+  return share;
+}
+
+// One energy threshold's figures of a lifetimes report.
+struct LifetimesEntry {
+  double threshold, direct, indirect, coherenceBound;
+};
+
+// The top level's threshold first, then the others of "sensitivity" (whose first entry is the
+// top level's; reports before it have only the top level).
+std::vector<LifetimesEntry> readLifetimesEntries(const JsonCursor& report) {
+  const auto read = [](const JsonCursor& at, double threshold) {
+    const JsonCursor table1 = at["table1"];
+    return LifetimesEntry{threshold, readShare(table1["direct_constant_fraction"]),
+                          readShare(table1["indirect_constant_fraction"]),
+                          at["coherence_bound"].nonNegativeNumber()};
+  };
+  std::vector<LifetimesEntry> entries = {
+      read(report, report["energy_threshold"].nonNegativeNumber())};
+  if (const auto sensitivity = report.find("sensitivity"))
+    for (const JsonCursor& entry : sensitivity->elements()) {
+      const double threshold = entry["energy_threshold"].nonNegativeNumber();
+      if (threshold != entries.front().threshold) entries.push_back(read(entry, threshold));
+    }
+  return entries;
+}
+
+// table1's shares at each threshold both reports have, regressed when one drops by more than
+// the limit; the coherence bound beside them.
+void compareLifetimes(const JsonCursor& base, const JsonCursor& current,
+                      const ComparisonLimits& limits, Comparison& comparison) {
+  const std::vector<LifetimesEntry> b = readLifetimesEntries(base),
+                                    c = readLifetimesEntries(current);
+  if (b.front().threshold != c.front().threshold)
+    current["energy_threshold"].fail(formatNumber(c.front().threshold) + " but BASE has " +
+                                     formatNumber(b.front().threshold) +
+                                     ": table1 at different energy thresholds does not compare");
+  const auto addShareRow = [&](const std::string& metric, double was, double now) {
+    comparison.rows.push_back({metric, was, now, ">= base - " + formatNumber(limits.maxTable1Drop),
+                               now < was - limits.maxTable1Drop});
+  };
+  for (const LifetimesEntry& entry : b) {
+    const auto now = std::find_if(c.begin(), c.end(), [&entry](const LifetimesEntry& e) {
+      return e.threshold == entry.threshold;
+    });
+    const std::string at = " at " + formatNumber(entry.threshold);
+    if (now == c.end()) {
+      comparison.notes.push_back("NEW has no energy threshold " + formatNumber(entry.threshold));
+      continue;
+    }
+    addShareRow("table1.direct_constant_fraction" + at, entry.direct, now->direct);
+    addShareRow("table1.indirect_constant_fraction" + at, entry.indirect, now->indirect);
+    addRow(comparison, "coherence_bound" + at, entry.coherenceBound, now->coherenceBound);
+  }
+}
+
 void compareBenchSummaries(const JsonCursor& base, const JsonCursor& current,
                            const ComparisonLimits& limits, Comparison& comparison) {
   const JsonCursor b = base["comparison"], c = current["comparison"];
@@ -112,16 +174,19 @@ void compareBenchSummaries(const JsonCursor& base, const JsonCursor& current,
 }
 
 // "commit 1a2b3c4d5e6f on host (cpu), 2024-05-01T12:00:00Z": timings from different machines
-// or commits differ for reasons compare cannot see.
-std::string provenance(const json& report) {
-  const json none = json::object();
-  const json& run = report.contains("run") && report["run"].is_object() ? report["run"] : none;
-  const json& machine =
-      run.contains("machine") && run["machine"].is_object() ? run["machine"] : none;
-  return "commit " + run.value("git_commit", std::string("unknown")).substr(0, 12) + " on " +
-         machine.value("hostname", std::string("unknown")) + " (" +
-         machine.value("cpu_model", std::string("unknown")) + "), " +
-         run.value("date", std::string("unknown date"));
+// or commits differ for reasons compare cannot see. Each key may be missing (unknown), but is
+// of its type when present.
+std::string provenance(const JsonCursor& report) {
+  const auto text = [](const std::optional<JsonCursor>& object, std::string_view key,
+                       const std::string& missing) {
+    const std::optional<JsonCursor> at = object ? object->find(key) : std::nullopt;
+    return at ? at->string() : missing;
+  };
+  const std::optional<JsonCursor> run = report.find("run");
+  const std::optional<JsonCursor> machine = run ? run->find("machine") : std::nullopt;
+  return "commit " + text(run, "git_commit", "unknown").substr(0, 12) + " on " +
+         text(machine, "hostname", "unknown") + " (" + text(machine, "cpu_model", "unknown") +
+         "), " + text(run, "date", "unknown date");
 }
 
 std::string formatValue(const std::optional<double>& value) {
@@ -152,25 +217,54 @@ bool Comparison::regressed() const {
 
 namespace {
 
-bool isBench(const JsonCursor& report) {
-  return report["mode"].string() == "bench";
+ReportKind reportKind(const JsonDocument& document) {
+  if (document.format() == kSweepFormat) return ReportKind::Sweep;
+  const JsonCursor mode = document.root()["mode"];
+  const std::string& name = mode.string();
+  if (name == "bench") return ReportKind::Bench;
+  if (name == "lifetimes") return ReportKind::Lifetimes;
+  if (modeNamed(name)) return ReportKind::Solve;
+  mode.fail("is \"" + name + "\"; expected static, spacetime, bench or lifetimes");
 }
 
 }  // namespace
 
+const char* reportKindName(ReportKind kind) {
+  switch (kind) {
+    case ReportKind::Solve:
+      return "solve";
+    case ReportKind::Bench:
+      return "bench";
+    case ReportKind::Lifetimes:
+      return "lifetimes";
+    case ReportKind::Sweep:
+      return "sweep";
+  }
+  return "unknown";
+}
+
+ReportKind sameKind(const JsonDocument& base, const JsonDocument& current) {
+  const ReportKind b = reportKind(base), c = reportKind(current);
+  if (b != c)
+    current.root()[b == ReportKind::Sweep || c == ReportKind::Sweep ? "format" : "mode"].fail(
+        std::string("is a ") + reportKindName(c) + " report but BASE is a " + reportKindName(b) +
+        " report: compare reads two reports of one kind (solve, bench, lifetimes or sweep)");
+  return b;
+}
+
 Comparison compareReports(const JsonDocument& base, const JsonDocument& current,
                           const ComparisonLimits& limits) {
+  const ReportKind kind = sameKind(base, current);
+  if (kind == ReportKind::Sweep) return compareSweeps(base, current, limits);
   const JsonCursor b = base.root(), c = current.root();
-  if (isBench(b) != isBench(c))
-    c["mode"].fail(std::string("is a ") + (isBench(c) ? "bench" : "solve") +
-                   " report but BASE is a " + (isBench(b) ? "bench" : "solve") + " report");
   if (b["scene_hash"].string() != c["scene_hash"].string())
     c["scene_hash"].fail("differs from BASE's: the reports are not of the same scene file");
   Comparison comparison;
-  comparison.notes.push_back("BASE " + provenance(base.json()));
-  comparison.notes.push_back("NEW  " + provenance(current.json()));
-  if (!isBench(c)) {
+  comparison.notes.push_back("BASE " + provenance(b));
+  comparison.notes.push_back("NEW  " + provenance(c));
+  if (kind != ReportKind::Bench) {
     compareSolutions(b, c, "", limits, comparison);
+    if (kind == ReportKind::Lifetimes) compareLifetimes(b, c, limits, comparison);
     return comparison;
   }
   for (Mode mode : kModes)

@@ -20,6 +20,8 @@ struct ComparisonLimits {
   // numbers), so its limit is tight; a speedup is a ratio of two noisy times.
   double maxRunErrorGrowth = 1.02;  // NEW run max_rel_rms / BASE's, runs matched by settings
   double maxSpeedupDrop = 1.25;     // BASE equal-error speedup / NEW's
+  // Lifetimes reports: a table1 share, deterministic at the same settings, in [0, 1].
+  double maxTable1Drop = 0.01;  // BASE share - NEW share
   // Off by default: a better solver legitimately changes its radiosity.
   std::optional<double> maxRadiosityChange;  // rel RMS of NEW's radiosity against BASE's
 
@@ -42,17 +44,27 @@ struct Comparison {
   bool regressed() const;
 };
 
-// Compares two reports (read as JsonDocument with kReportFormat): solve reports (either mode)
-// or bench reports, both of the same kind. Throws InputError naming the file and a JSON pointer
-// when they are malformed (a missing key, a negative time or count) or not comparable (another
-// kind, scene_hash, frame count or result-affecting setting).
+// The kinds of report `strad compare` reads.
+enum class ReportKind { Solve, Bench, Lifetimes, Sweep };
+const char* reportKindName(ReportKind kind);  // "solve", "bench", "lifetimes", "sweep"
+
+// The kind of both reports: a strad-sweep/1 document is a sweep, a strad-report/1 one is
+// named by its "mode" (static and spacetime are solve reports). Throws InputError naming NEW's
+// file, at /format or /mode, and both kinds when they are not of one kind.
+ReportKind sameKind(const JsonDocument& base, const JsonDocument& current);
+
+// Compares two reports of one kind: solve reports (either mode), bench reports, lifetimes
+// reports (their solve and their table1 at each energy threshold both have) or sweeps
+// (compareSweeps). Throws InputError naming the file and a JSON pointer when they are malformed (a
+// missing key, a negative time or count) or not comparable (another kind, scene_hash, frame count,
+// result-affecting setting or energy threshold).
 Comparison compareReports(const JsonDocument& base, const JsonDocument& current,
                           const ComparisonLimits& limits);
 
 // Compares two strad-sweep/1 reports of the same scene and reference: each equal-error
 // speedup (levels matched by their label and, for given levels, error) and each run's error
 // (runs matched by mode and the settings that change the result). Throws InputError when they
-// are malformed or not comparable (scene_hash, reference settings).
+// are malformed or not comparable (scene_hash, reference settings, no run of BASE in NEW).
 Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
                          const ComparisonLimits& limits);
 

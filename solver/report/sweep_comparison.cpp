@@ -20,20 +20,20 @@ std::string levelLabel(const SweepLevel& level) {
                                          : "speedup at " + formatNumber(level.speedup.error);
 }
 
-void compareRuns(const SweepReport& base, const SweepReport& current,
-                 const ComparisonLimits& limits, Comparison& comparison) {
+// Returns how many of BASE's runs NEW has.
+size_t compareRuns(const SweepReport& base, const SweepReport& current,
+                   const ComparisonLimits& limits, Comparison& comparison) {
+  size_t matched = 0;
   std::map<std::string, const SweepRun*> currentRuns;
-  for (const SweepRun& run : current.runs)
-    currentRuns[modeName(run.solution.mode) + std::string(" ") +
-                resultSettingsKey(run.solution.settings)] = &run;
+  for (const SweepRun& run : current.runs) currentRuns[runKey(run.solution)] = &run;
   for (const SweepRun& run : base.runs) {
-    const auto found = currentRuns.find(modeName(run.solution.mode) + std::string(" ") +
-                                        resultSettingsKey(run.solution.settings));
+    const auto found = currentRuns.find(runKey(run.solution));
     if (found == currentRuns.end()) {
       comparison.notes.push_back("NEW has no run " + runLabel(run));
       continue;
     }
     const SweepRun& now = *found->second;
+    ++matched;
     const double b = run.accuracy.error.max, c = now.accuracy.error.max;
     comparison.rows.push_back(
         {runLabel(run) + ": error.max_rel_rms", b, c,
@@ -44,6 +44,7 @@ void compareRuns(const SweepReport& base, const SweepReport& current,
     comparison.rows.push_back(
         {runLabel(run) + ": flicker", run.accuracy.flicker, now.accuracy.flicker, "", false});
   }
+  return matched;
 }
 
 void compareLevels(const SweepReport& base, const SweepReport& current,
@@ -87,7 +88,8 @@ Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
         "compare");
   Comparison comparison;
   compareLevels(b, c, limits, comparison);
-  compareRuns(b, c, limits, comparison);
+  if (compareRuns(b, c, limits, comparison) == 0)
+    at["runs"].fail("has none of BASE's runs (mode and settings): nothing to compare");
   return comparison;
 }
 
