@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <set>
+#include <type_traits>
 
 #include "cli/command_line.h"
 #include "cli/commands.h"
@@ -35,49 +36,47 @@ int runCompareCommand(const Arguments& arguments) {
     std::string names;
   };
   std::vector<GivenLimit> givenLimits;
-  // Adds FLAG X for the reports of `kinds`: parse(FLAG, X) into *limit.
+  // Adds FLAG X for the reports of `kinds`: `what` it checks, parse(FLAG, X) (in `range`) into
+  // *limit, its default and `why`.
   const auto addLimit = [&](const std::string& flag, const std::set<ReportKind>& kinds,
-                            const std::string& help, auto parse, auto* limit) {
+                            const std::string& what, const std::string& range, auto parse,
+                            auto* limit, const std::string& why = "") {
     std::string names;
     for (ReportKind kind : kinds)
       names += (names.empty() ? "" : ", ") + std::string(reportKindName(kind));
-    commandLine.addOption(flag, "X", names + " reports: " + help,
-                          [&givenLimits, flag, kinds, names, parse, limit](const std::string& v) {
-                            *limit = parse(flag, v);
-                            givenLimits.push_back({flag, kinds, names});
-                          });
+    std::string defaultValue = "default: not checked";
+    if constexpr (std::is_same_v<decltype(*limit), double&>)
+      defaultValue = "default " + formatNumber(*limit);
+    commandLine.addOption(
+        flag, "X", names + " reports: " + what + " (" + range + "; " + defaultValue + why + ")",
+        [&givenLimits, flag, kinds, names, parse, limit](const std::string& v) {
+          *limit = parse(flag, v);
+          givenLimits.push_back({flag, kinds, names});
+        });
   };
   const std::set<ReportKind> solves = {ReportKind::Solve, ReportKind::Bench, ReportKind::Lifetimes};
-  const auto defaultIs = [](double limit) { return "; default " + formatNumber(limit); };
-  addLimit(
-      "--max-slowdown", solves,
-      "fail when NEW's total_s exceeds X times BASE's (> 0" + defaultIs(limits.maxSlowdown) + ")",
-      parsePositiveNumber, &limits.maxSlowdown);
+  addLimit("--max-slowdown", solves, "fail when NEW's total_s exceeds X times BASE's", "> 0",
+           parsePositiveNumber, &limits.maxSlowdown);
   addLimit("--max-memory-growth", solves,
-           "fail when NEW's peak_rss_bytes or hierarchy_bytes exceeds X times BASE's (> 0" +
-               defaultIs(limits.maxMemoryGrowth) + ")",
+           "fail when NEW's peak_rss_bytes or hierarchy_bytes exceeds X times BASE's", "> 0",
            parsePositiveNumber, &limits.maxMemoryGrowth);
   addLimit("--max-error-growth", {ReportKind::Bench},
-           "fail when NEW's comparison.error.max_rel_rms exceeds X times BASE's (> 0" +
-               defaultIs(limits.maxErrorGrowth) + ")",
+           "fail when NEW's comparison.error.max_rel_rms exceeds X times BASE's", "> 0",
            parsePositiveNumber, &limits.maxErrorGrowth);
   addLimit("--max-radiosity-change", solves,
            "fail when the relative RMS difference of NEW's radiosity against BASE's exceeds X at "
-           "any frame (>= 0; default: not checked)",
-           parseNonNegativeNumber, &limits.maxRadiosityChange);
+           "any frame",
+           ">= 0", parseNonNegativeNumber, &limits.maxRadiosityChange);
   addLimit("--max-table1-drop", {ReportKind::Lifetimes},
-           "fail when a table1 share of NEW is below BASE's minus X (>= 0" +
-               defaultIs(limits.maxTable1Drop) + ": shares are deterministic)",
-           parseNonNegativeNumber, &limits.maxTable1Drop);
+           "fail when a table1 share of NEW is below BASE's minus X", ">= 0",
+           parseNonNegativeNumber, &limits.maxTable1Drop, ": shares are deterministic");
   addLimit("--max-speedup-drop", {ReportKind::Sweep},
-           "fail when an equal-error speedup of NEW is below BASE's divided by X (> 0" +
-               defaultIs(limits.maxSpeedupDrop) + ": times are noisy)",
-           parsePositiveNumber, &limits.maxSpeedupDrop);
+           "fail when an equal-error speedup of NEW is below BASE's divided by X", "> 0",
+           parsePositiveNumber, &limits.maxSpeedupDrop, ": times are noisy");
   addLimit("--max-run-error-growth", {ReportKind::Sweep},
            "fail when a run's max_rel_rms against the reference exceeds X times BASE's run at the "
-           "same settings (> 0" +
-               defaultIs(limits.maxRunErrorGrowth) + ": errors are deterministic)",
-           parsePositiveNumber, &limits.maxRunErrorGrowth);
+           "same settings",
+           "> 0", parsePositiveNumber, &limits.maxRunErrorGrowth, ": errors are deterministic");
   if (!commandLine.parse(arguments)) return 0;
 
   const std::vector<std::string> formats = {kReportFormat, kSweepFormat};
