@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 #include "solver/util/error.h"
@@ -125,13 +126,33 @@ std::string CommandLine::helpText() const {
   return text.str();
 }
 
+namespace {
+
+// Decimal numbers only: strtod and strtoll also take leading blanks, and strtod hexadecimal
+// ("0x10" is 16) and "nan(...)", which no flag means.
+bool isDecimal(const std::string& text) {
+  static const std::regex kDecimal(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  return std::regex_match(text, kDecimal);
+}
+
+// "inf" and "infinity", in any case: numbers, if not finite ones.
+bool isInfinity(const std::string& text) {
+  static const std::regex kInfinity("[+-]?inf(inity)?", std::regex::icase);
+  return std::regex_match(text, kInfinity);
+}
+
+bool isDecimalInteger(const std::string& text) {
+  static const std::regex kInteger("[+-]?[0-9]+");
+  return std::regex_match(text, kInteger);
+}
+
+}  // namespace
+
 double parseFiniteNumber(const std::string& flag, const std::string& text) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || std::isnan(value))
+  if (!isDecimal(text) && !isInfinity(text))
     throw InputError(flag, "\"" + text + "\" is not a number");
+  errno = 0;
+  const double value = std::strtod(text.c_str(), nullptr);
   // strtod sets ERANGE on underflow too, where the value is still a number: subnormal, or 0.
   if (std::isinf(value))
     throw InputError(flag, "\"" + text + "\" is not a finite number" +
@@ -154,17 +175,16 @@ double parseNonNegativeNumber(const std::string& flag, const std::string& text) 
 }
 
 int parseInteger(const std::string& flag, const std::string& text, int minimum, int maximum) {
-  const char* begin = text.c_str();
-  char* end = nullptr;
+  if (!isDecimalInteger(text)) throw InputError(flag, "\"" + text + "\" is not an integer");
   errno = 0;
-  const long long value = std::strtoll(begin, &end, 10);
-  if (text.empty() || end != begin + text.size())
-    throw InputError(flag, "\"" + text + "\" is not an integer");
+  const long long value = std::strtoll(text.c_str(), nullptr, 10);
+  // Below the minimum of an unbounded flag: its minimum; else the range, which says how large
+  // an int may be.
+  if (errno != ERANGE && value < minimum && maximum == INT_MAX)
+    throw InputError(flag, "must be >= " + std::to_string(minimum) + ", got " + text);
   if (errno == ERANGE || value < minimum || value > maximum)
-    throw InputError(flag, (maximum == INT_MAX ? "must be >= " + std::to_string(minimum)
-                                               : "must lie in [" + std::to_string(minimum) + ", " +
-                                                     std::to_string(maximum) + "]") +
-                               ", got " + text);
+    throw InputError(flag, "must lie in [" + std::to_string(minimum) + ", " +
+                               std::to_string(maximum) + "], got " + text);
   return static_cast<int>(value);
 }
 

@@ -59,7 +59,9 @@ class CommandLine {
 double parseFiniteNumber(const std::string& flag, const std::string& text);
 double parsePositiveNumber(const std::string& flag, const std::string& text);     // > 0
 double parseNonNegativeNumber(const std::string& flag, const std::string& text);  // >= 0
-// In [minimum, maximum]; the message gives the range.
+// A decimal integer in [minimum, maximum]; the message gives the range (a value below the
+// minimum of a flag without a maximum, only the minimum). Numbers are decimal: no hexadecimal,
+// no blanks.
 int parseInteger(const std::string& flag, const std::string& text, int minimum,
                  int maximum = INT_MAX);
 // A number of bytes > 0, with an optional suffix K, M or G (powers of 1024): "1.5G", "800M".

@@ -29,18 +29,12 @@ constexpr int kMaxImageSide = 16384;
 // In --out, stands for the frame number when --frame lists several frames.
 const std::string kFramePlaceholder = "{frame}";
 
-int parseImageSide(const std::string& flag, const std::string& text) {
-  const int side = parseInteger(flag, text, 1);
-  if (side > kMaxImageSide)
-    throw InputError(flag, "must be <= " + std::to_string(kMaxImageSide) + ", got " + text);
-  return side;
-}
-
-// The file of one frame: `destination` with {frame} replaced by the frame number.
+// The file of one frame: `destination` with every {frame} replaced by the frame number.
 std::string framePath(std::string destination, int frame) {
-  const size_t at = destination.find(kFramePlaceholder);
-  if (at != std::string::npos)
-    destination.replace(at, kFramePlaceholder.size(), std::to_string(frame));
+  const std::string number = std::to_string(frame);
+  for (size_t at = destination.find(kFramePlaceholder); at != std::string::npos;
+       at = destination.find(kFramePlaceholder, at + number.size()))
+    destination.replace(at, kFramePlaceholder.size(), number);
   return destination;
 }
 
@@ -97,14 +91,19 @@ int runRenderCommand(const Arguments& arguments) {
                         "interpolate the radiosity between elements instead of showing each "
                         "element's constant value",
                         &render.smooth);
+  const std::string sideRange = "1 to " + std::to_string(kMaxImageSide);
   commandLine.addOption(
-      "--width", "W", "image width in pixels (default " + std::to_string(render.width) + ")",
-      [&render](const std::string& v) { render.width = parseImageSide("--width", v); });
-  commandLine.addOption(
-      "--height", "H",
-      "image height in pixels; the camera's field of view spans it (default " +
-          std::to_string(render.height) + ")",
-      [&render](const std::string& v) { render.height = parseImageSide("--height", v); });
+      "--width", "W",
+      "image width in pixels (" + sideRange + "; default " + std::to_string(render.width) + ")",
+      [&render](const std::string& v) {
+        render.width = parseInteger("--width", v, 1, kMaxImageSide);
+      });
+  commandLine.addOption("--height", "H",
+                        "image height in pixels; the camera's field of view spans it (" +
+                            sideRange + "; default " + std::to_string(render.height) + ")",
+                        [&render](const std::string& v) {
+                          render.height = parseInteger("--height", v, 1, kMaxImageSide);
+                        });
   commandLine.addOption("--exposure", "X",
                         "radiosity (W/m^2) is multiplied by X before clamping to [0, 1] (> 0; "
                         "default " +

@@ -12,6 +12,14 @@
 
 namespace strad {
 
+namespace {
+
+// More worker threads than this are a typo: each takes a stack, and Embree and TBB fail to
+// start two billion of them as running out of memory.
+constexpr int kMaxThreads = 1024;
+
+}  // namespace
+
 std::string epsHelp() {
   return "refinement threshold, relative: a link is refined while the oracle's estimate of the "
          "error it makes in its receiver's radiosity exceeds X times the brightest face's "
@@ -91,10 +99,10 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
   commandLine.addOption(
       "--threads", "N",
       "worker threads, 0 for all cores; every count gives the same numbers, only the time "
-      "changes (default " +
-          std::to_string(settings->threads) + ")",
+      "changes (0 to " +
+          std::to_string(kMaxThreads) + "; default " + std::to_string(settings->threads) + ")",
       [settings](const std::string& v) {
-        settings->threads = parseInteger("--threads", v, 0);
+        settings->threads = parseInteger("--threads", v, 0, kMaxThreads);
         settings->given->insert("threads");
       });
   commandLine.addOption("--tolerance", "X",

@@ -123,7 +123,7 @@ TEST_CASE("out-of-range flags say the range, and tiny and huge numbers are calle
       {"--rays 300", "error: --rays: must lie in [1, 256], got 300"},
       {"--quadrature-order 17", "error: --quadrature-order: must lie in [1, 16], got 17"},
       {"--quadrature-order 0", "error: --quadrature-order: must lie in [1, 16], got 0"},
-      {"--threads 3000000000", "error: --threads: must be >= 0, got 3000000000"},
+      {"--threads 3000000000", "error: --threads: must lie in [0, 1024], got 3000000000"},
       {"--min-area 1e-400",
        "error: --min-area: \"1e-400\" is too small for a double: it rounds to 0"},
       {"--eps 1e999",

@@ -22,19 +22,20 @@ std::string formatLimit(double limit) {
 // Settings that change the result must match; threads only changes the time (and, above 1,
 // nothing else: every thread count gives the same numbers), so it is a note.
 void checkSameSettings(const SolverSettings& base, const SolverSettings& current,
-                       const std::string& origin, Comparison& comparison) {
+                       const JsonCursor& currentAt, Comparison& comparison) {
   const auto baseSettings = namedSettings(base), newSettings = namedSettings(current);
   for (size_t i = 0; i < baseSettings.size(); ++i) {
     const auto& [key, b] = baseSettings[i];
     const json& c = newSettings[i].second;
     if (b == c) continue;
     if (key == kThreadsKey) {
-      comparison.notes.push_back(origin + ": threads " + c.dump() + ", BASE threads " + b.dump());
+      comparison.notes.push_back(currentAt.where() + ": threads " + c.dump() + ", BASE threads " +
+                                 b.dump());
       continue;
     }
-    throw InputError(origin + "/settings/" + key, c.dump() + " but BASE has " + b.dump() +
-                                                      ": compare needs reports made with the "
-                                                      "same settings");
+    throw InputError(currentAt["settings"].where() + "/" + key,
+                     c.dump() + " but BASE has " + b.dump() +
+                         ": compare needs reports made with the same settings");
   }
 }
 
@@ -58,7 +59,7 @@ void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
   const Solution base = readSolution(baseAt), current = readSolution(currentAt);
   if (base.frames != current.frames)
     currentAt["frames"].fail("differs from BASE's: not the same animation");
-  checkSameSettings(base.settings, current.settings, currentAt.where(), comparison);
+  checkSameSettings(base.settings, current.settings, currentAt, comparison);
   if (base.mode != current.mode)
     comparison.notes.push_back(prefix + "mode: BASE " + modeName(base.mode) + ", NEW " +
                                modeName(current.mode));
