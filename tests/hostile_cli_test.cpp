@@ -129,3 +129,94 @@ TEST_CASE("compare names a differing setting at its JSON pointer", "[cli][hostil
   requireOneErrorLine(runStrad("compare " + shellArgument(base) + " " + shellArgument(other), dir),
                       2, other.string() + ":/settings/eps: 0.02 but BASE has 0.05");
 }
+TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit 2 at its key",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"position", "1e19"}, {"position", "3.5e38"}, {"position", "1e160"}, {"look_at", "-2e9"}};
+  for (const auto& [key, value] : cases) {
+    INFO(key << " " << value);
+    json scene = squares();
+    scene["camera"][key][0] = std::stod(value);
+    const fs::path path = writeScene(dir, "far.json", scene);
+    requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                        path.string() + ":/camera/" + key + ": " + key +
+                            " components must be at most 1e9 in magnitude");
+  }
+  json scene = squares();
+  scene["camera"]["up"] = {0, 0, 0};
+  fs::path path = writeScene(dir, "up.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/up: up must not be zero");
+  scene = squares();
+  scene["camera"]["look_at"] = scene["camera"]["position"];
+  path = writeScene(dir, "at.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/look_at: look_at must differ from position");
+  CHECK_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST_CASE("a camera at 1e9 m, and a huge or tiny up and view direction, render", "[render]") {
+  const TempDir dir;
+  json scene = squares();
+  scene["camera"]["position"] = {1e9, 0.5, 0.5};
+  scene["camera"]["up"] = {0, 1e300, 0};
+  REQUIRE(runStrad(renderOf(writeScene(dir, "far.json", scene), dir), dir).exitCode == 0);
+  scene["camera"]["position"] = {0.5, 0.5, 1e-300};
+  scene["camera"]["look_at"] = {0.5, 0.5, 0};
+  scene["camera"]["up"] = {0, 1e-310, 0};
+  const Run tiny = runStrad(renderOf(writeScene(dir, "tiny.json", scene), dir), dir);
+  INFO(tiny.err);
+  CHECK(tiny.exitCode == 0);
+}
+
+TEST_CASE("inputs that are devices, FIFOs or over 1 GiB are exit 2 naming them, not read",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  REQUIRE(::mkfifo((dir / "fifo").c_str(), 0644) == 0);
+  // A FIFO without a writer would block a reader for ever: `timeout` ends a hang.
+  const auto run = [&dir](const std::string& arguments) {
+    return runStrad(arguments, dir, "timeout 20 ");
+  };
+  const std::string solve = " --mode static" + kCoarse;
+  requireOneErrorLine(run("solve " + shellArgument(dir / "fifo") + solve), 2,
+                      (dir / "fifo").string() + ": is a FIFO, not a regular file");
+  requireOneErrorLine(run("solve " + shellArgument(kSquares) + solve + " --reference " +
+                          shellArgument(dir / "fifo")),
+                      2, (dir / "fifo").string() + ": is a FIFO, not a regular file");
+  // Sparse: a size past the bound takes no room on disk.
+  const fs::path huge = dir / "huge.obj";
+  writeFile(huge, "");
+  fs::resize_file(huge, (uint64_t(1) << 30) + 1);
+  const std::pair<std::string, std::string> objects[] = {
+      {"/dev/zero", "is a character device, not a regular file"},
+      {"fifo", "is a FIFO, not a regular file"},
+      {"huge.obj", "is larger than the 1 GiB an input may have"}};
+  for (const auto& [obj, what] : objects) {
+    INFO(obj);
+    const fs::path scene = writeScene(dir, "scene.json", squaresWithObj(obj));
+    requireOneErrorLine(run("solve " + shellArgument(scene) + solve), 2,
+                        scene.string() + ":/objects/2/shape/path: OBJ file \"" +
+                            (obj[0] == '/' ? obj : (dir / obj).string()) + "\" " + what);
+  }
+}
+
+TEST_CASE("scene_hash covers the OBJ files, and stays the file's hash without them",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  const auto hashOf = [&dir](const fs::path& scene) {
+    const Run run = runStrad("solve " + shellArgument(scene) + " --mode static" + kCoarse, dir);
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    return json::parse(run.out)["scene_hash"].get<std::string>();
+  };
+  CHECK(hashOf(kSquares) == strad::fnv1a64Hex(readFile(kSquares)));
+  CHECK(strad::loadScene(strad::test::sceneFile("actor.json")).contentHash == "95e09953d2a71940");
+
+  const fs::path scene = writeScene(dir, "scene.json", squaresWithObj("mesh.obj"));
+  writeFile(dir / "mesh.obj", "v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n");
+  const std::string before = hashOf(scene);
+  CHECK(before != strad::fnv1a64Hex(readFile(scene)));
+  writeFile(dir / "mesh.obj", "v 5 0 0\nv 6 0 0\nv 5 2 0\nf 1 2 3\n");
+  CHECK(hashOf(scene) != before);
+}

@@ -3,9 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "solver/util/content_hash.h"
 #include "solver/util/error.h"
@@ -267,10 +265,11 @@ TEST_CASE("OBJ faces load as quads, triangles and fans, relative to the scene", 
   }
   CHECK(hexagon == Approx(3.0 * std::sqrt(3.0) / 2.0).epsilon(1e-6));  // OBJ reads floats
 
-  std::ifstream file(kDataDir / "scene.json", std::ios::binary);
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
-  CHECK(scene.contentHash == fnv1a64Hex(bytes.str()));
+  // The scene file's bytes, then the OBJ file's as a part (its length first).
+  ContentHash hash;
+  hash.add(test::readFile(kDataDir / "scene.json"));
+  hash.addPart(test::readFile(kDataDir / "shapes.obj"));
+  CHECK(scene.contentHash == hash.hex());
 }
 
 TEST_CASE("contentHash is 64-bit FNV-1a", "[scene]") {
@@ -278,6 +277,13 @@ TEST_CASE("contentHash is 64-bit FNV-1a", "[scene]") {
   CHECK(fnv1a64Hex("") == "cbf29ce484222325");
   CHECK(fnv1a64Hex("a") == "af63dc4c8601ec8c");
   CHECK(fnv1a64Hex("foobar") == "85944171f73967e8");
+  // Added in steps, the same as at once; a part is its length in 8 bytes, then its bytes.
+  ContentHash hash;
+  hash.add("foo");
+  hash.add("bar");
+  CHECK(hash.hex() == "85944171f73967e8");
+  hash.addPart("ab");
+  CHECK(hash.hex() == fnv1a64Hex(std::string("foobar") + std::string("\x02\0\0\0\0\0\0\0ab", 10)));
 }
 
 TEST_CASE("scene files that cannot be read are input errors", "[scene]") {

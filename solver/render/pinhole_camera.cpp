@@ -22,10 +22,14 @@ PinholeCamera::PinholeCamera(const Camera& camera, int width, int height)
   if (!(camera.fovDegrees > 0 && camera.fovDegrees < 180))
     throw std::invalid_argument("camera field of view outside (0, 180) degrees");
   const Vec3 view = camera.lookAt - camera.position;
-  if (glm::length(view) == 0) throw std::invalid_argument("camera looks at its own position");
-  forward_ = glm::normalize(view);
-  const Vec3 side = glm::cross(forward_, camera.up);
-  if (glm::length(side) < 1e-9 * glm::length(camera.up) || glm::length(camera.up) == 0)
+  if (!finite(view)) throw std::invalid_argument("camera with a non-finite value");
+  if (view == Vec3(0.0)) throw std::invalid_argument("camera looks at its own position");
+  if (camera.up == Vec3(0.0)) throw std::invalid_argument("camera up vector of zero length");
+  // Unit vectors of any length given (unitVector): a huge or tiny up or view direction would
+  // overflow or underflow into rays of NaN.
+  forward_ = unitVector(view);
+  const Vec3 side = glm::cross(forward_, unitVector(camera.up));
+  if (!(glm::length(side) >= 1e-9))
     throw std::invalid_argument("camera up vector along the view direction");
   const double halfHeight = std::tan(0.5 * camera.fovDegrees * M_PI / 180.0);
   const double aspect = double(width) / double(height);

@@ -8,6 +8,7 @@
 #include "solver/report/schema.h"
 #include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
+#include "solver/util/input_file.h"
 #include "solver/util/ratio.h"
 
 namespace strad {
@@ -130,14 +131,7 @@ JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string&
 JsonDocument::JsonDocument(const std::filesystem::path& path,
                            const std::vector<std::string>& formats)
     : file_(path.string()) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(file_, "is a directory");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError(file_, "cannot open");
-  std::ostringstream bytes;
-  bytes << stream.rdbuf();
-  if (stream.bad()) throw InputError(file_, "cannot read");
-  json_ = parseJson(bytes.str(), file_);
+  json_ = parseJson(readInputFile(path), file_);
   const JsonCursor root = this->root();
   if (!json_.is_object()) root.fail("not a JSON object");
   const std::string& found = root["format"].string();

@@ -5,11 +5,11 @@
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "solver/util/error.h"
 #include "solver/util/format.h"
+#include "solver/util/input_file.h"
 
 namespace strad {
 
@@ -150,25 +150,21 @@ std::vector<Vec3> readObjVertices(std::string_view text, const std::string& file
   return scanner.finish();
 }
 
-std::vector<std::vector<Vec3>> readObjLoops(const std::filesystem::path& path,
-                                            const JsonCursor& at) {
+ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at) {
   const std::string name = inQuotes(path.string());
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) at.fail("OBJ file " + name + " does not exist");
-  if (std::filesystem::is_directory(path, ec)) at.fail("OBJ file " + name + " is a directory");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) at.fail("cannot open OBJ file " + name);
-  std::ostringstream bytes;
-  bytes << stream.rdbuf();
-  if (stream.bad()) at.fail("cannot read OBJ file " + name);
-  const std::string text = bytes.str();
-  const std::vector<Vec3> vertices = readObjVertices(text, path.string());
+  ObjFile obj;
+  try {
+    obj.bytes = readInputFile(path);
+  } catch (const InputError& e) {
+    at.fail("OBJ file " + name + " " + e.what());
+  }
+  const std::vector<Vec3> vertices = readObjVertices(obj.bytes, path.string());
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warning, error;
-  std::istringstream input(text);
+  std::istringstream input(obj.bytes);
   // No material reader: strad's materials come from the scene, and "mtllib" lines are ignored.
   // No triangulation: quads stay quads, and larger polygons are checked before being fanned.
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warning, &error, &input, nullptr,
@@ -179,12 +175,11 @@ std::vector<std::vector<Vec3>> readObjLoops(const std::filesystem::path& path,
             std::to_string(attrib.vertices.size() / 3) + " vertices where there are " +
             std::to_string(vertices.size()));
 
-  std::vector<std::vector<Vec3>> loops;
   for (const tinyobj::shape_t& shape : shapes) {
     const std::vector<tinyobj::index_t>& indices = shape.mesh.indices;
     std::size_t next = 0;
     for (unsigned char faceSize : shape.mesh.num_face_vertices) {
-      const std::string face = name + " face " + std::to_string(loops.size() + 1);
+      const std::string face = name + " face " + std::to_string(obj.loops.size() + 1);
       if (next + faceSize > indices.size()) at.fail(face + " has inconsistent vertex indices");
       std::vector<Vec3> loop;
       for (std::size_t k = next; k < next + faceSize; ++k) {
@@ -194,13 +189,13 @@ std::vector<std::vector<Vec3>> readObjLoops(const std::filesystem::path& path,
         loop.push_back(vertices[size_t(v)]);
       }
       next += faceSize;
-      loops.push_back(std::move(loop));
+      obj.loops.push_back(std::move(loop));
     }
     // tinyobjloader counts a face's vertices in 8 bits; a larger face leaves indices unused.
     if (next != indices.size()) at.fail(name + " has a face of more than 255 vertices");
   }
-  if (loops.empty()) at.fail("OBJ file " + name + " has no faces");
-  return loops;
+  if (obj.loops.empty()) at.fail("OBJ file " + name + " has no faces");
+  return obj;
 }
 
 }  // namespace strad

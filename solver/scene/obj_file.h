@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,11 +19,14 @@ namespace strad {
 // would move a mesh far from the origin by metres). Throws InputError(file:line, what).
 std::vector<Vec3> readObjVertices(std::string_view text, const std::string& file);
 
-// The faces of the OBJ file at `path`, in file order, each the loop of its vertex positions:
-// tinyobjloader reads the faces, readObjVertices checks the text and gives the positions.
-// Throws InputError at `at` for a file that is missing, unreadable or without faces, and at
-// file:line for a bad line.
-std::vector<std::vector<Vec3>> readObjLoops(const std::filesystem::path& path,
-                                            const JsonCursor& at);
+struct ObjFile {
+  std::string bytes;                     // the file as read: the scene's hash covers them
+  std::vector<std::vector<Vec3>> loops;  // its faces in file order, each its vertex positions
+};
+
+// The OBJ file at `path` (readInputFile): tinyobjloader reads the faces, readObjVertices checks
+// the text and gives the positions. Throws InputError at `at` for a file that is missing, not a
+// regular file, too large, unreadable or without faces, and at file:line for a bad line.
+ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at);
 
 }  // namespace strad

@@ -64,7 +64,9 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<Face> faces;  // grouped by object: object o owns [firstFace, firstFace + faceCount)
   std::optional<Camera> camera;
-  std::string contentHash;  // hex digest of the scene file's bytes, for reports
+  // For reports: the hash of the scene file's bytes, then of each OBJ file's in the order read
+  // (scene_loader.h).
+  std::string contentHash;
   // The files read: the scene file (when loaded from one) and its OBJ files, which no output
   // of the run may overwrite.
   std::vector<std::filesystem::path> sourceFiles;

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
-#include <sstream>
 #include <string_view>
 
 #include "solver/scene/face_loop.h"
@@ -18,6 +16,7 @@
 #include "solver/util/content_hash.h"
 #include "solver/util/error.h"
 #include "solver/util/format.h"
+#include "solver/util/input_file.h"
 #include "solver/util/json_cursor.h"
 
 namespace strad {
@@ -27,8 +26,9 @@ namespace {
 using nlohmann::json;
 
 constexpr std::string_view kSceneFormat = "strad-scene/1";
-// Translations beyond this (metres) are mistakes; the same bound face_loop.h puts on vertices.
-constexpr double kMaxTranslation = 1e9;
+// Translations and camera points beyond this (metres) are mistakes; the same bound face_loop.h
+// puts on vertices. It keeps every ray's origin within what Embree accepts.
+constexpr double kMaxCoordinate = 1e9;
 // Consecutive keyframe rotations q0, q1 (as written) with dot(q0, q1) at or below this turn by
 // 180 degrees or more; slerp would take the shorter way round, not the one the degrees say.
 constexpr double kMinKeyframeQuaternionDot = 1e-6;
@@ -48,10 +48,20 @@ constexpr std::array<BoxSide, 6> kBoxSides = {{
     {"+z", {0b100, 0b101, 0b111, 0b110}},
 }};
 
+// The [x, y, z] at c, each component at most kMaxCoordinate in magnitude (`what` names it).
+Vec3 boundedVec3(const JsonCursor& c, const std::string& what) {
+  const Vec3 v = c.vec3();
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(v[i]) <= kMaxCoordinate))
+      c.fail(what + " components must be at most 1e9 in magnitude, found " + formatNumber(v[i]));
+  return v;
+}
+
 class SceneReader {
  public:
-  SceneReader(const std::string& origin, std::filesystem::path directory)
-      : origin_(origin), directory_(std::move(directory)) {}
+  // `hash` holds the scene text's hash; the reader adds the OBJ files' bytes to it.
+  SceneReader(const std::string& origin, std::filesystem::path directory, ContentHash& hash)
+      : origin_(origin), directory_(std::move(directory)), hash_(hash) {}
 
   Scene read(const JsonCursor& root);
 
@@ -79,6 +89,7 @@ class SceneReader {
 
   const std::string& origin_;
   std::filesystem::path directory_;
+  ContentHash& hash_;
   Scene scene_;
   std::map<std::string, uint32_t, std::less<>> materialIndex_;
   std::map<std::string, std::string, std::less<>> objectPointerByName_;
@@ -177,19 +188,19 @@ Material SceneReader::readMaterial(const std::string& name, const JsonCursor& c)
 void SceneReader::readCamera(const JsonCursor& c) {
   c.allowOnlyKeys({"position", "look_at", "up", "fov_degrees"});
   Camera camera;
-  camera.position = c["position"].vec3();
-  camera.lookAt = c["look_at"].vec3();
+  camera.position = boundedVec3(c["position"], "position");
+  camera.lookAt = boundedVec3(c["look_at"], "look_at");
   if (auto up = c.find("up")) camera.up = up->vec3();
   if (auto fov = c.find("fov_degrees")) {
     camera.fovDegrees = fov->number();
     if (!(camera.fovDegrees > 0.0 && camera.fovDegrees < 180.0))
       fov->fail("fov_degrees must lie in (0, 180)");
   }
-  const Vec3 view = camera.lookAt - camera.position;
-  if (!(glm::length(view) > 0.0)) c["look_at"].fail("look_at must differ from position");
-  const double sine = glm::length(glm::cross(glm::normalize(view), camera.up)) /
-                      glm::max(glm::length(camera.up), 1e-300);
-  if (!(sine > 1e-9)) c["up"].fail("up must not be zero or parallel to the view direction");
+  if (camera.lookAt == camera.position) c["look_at"].fail("look_at must differ from position");
+  if (camera.up == Vec3(0.0)) c["up"].fail("up must not be zero");
+  const double sine =
+      glm::length(glm::cross(unitVector(camera.lookAt - camera.position), unitVector(camera.up)));
+  if (!(sine > 1e-9)) c["up"].fail("up must not be parallel to the view direction");
   scene_.camera = camera;
 }
 
@@ -235,10 +246,11 @@ void SceneReader::readShape(const JsonCursor& shape, const JsonCursor& object) {
     const JsonCursor path = shape["path"];
     const uint32_t material = objectMaterial(object);
     const std::filesystem::path file = directory_ / path.string();
-    std::vector<std::vector<Vec3>> loops = readObjLoops(file, path);
+    const ObjFile obj = readObjFile(file, path);
+    hash_.addPart(obj.bytes);
     scene_.sourceFiles.push_back(file);
-    for (std::size_t i = 0; i < loops.size(); ++i)
-      addFace(loops[i], material, path,
+    for (std::size_t i = 0; i < obj.loops.size(); ++i)
+      addFace(obj.loops[i], material, path,
               inQuotes(file.string()) + " face " + std::to_string(i + 1) + ": ");
   } else {
     shape["type"].fail("unknown shape type " + inQuotes(type) +
@@ -308,21 +320,15 @@ Motion SceneReader::readMotion(const JsonCursor& c) const {
 Pose SceneReader::readKeyframePose(const JsonCursor& keyframe) const {
   Pose pose;
   if (auto translate = keyframe.find("translate")) {
-    pose.translation = translate->vec3();
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(pose.translation[i]) > kMaxTranslation)
-        translate->fail("translation components must be at most 1e9 in magnitude");
+    pose.translation = boundedVec3(*translate, "translation");
   }
   if (auto rotate = keyframe.find("rotate")) {
     rotate->allowOnlyKeys({"axis", "degrees"});
-    Vec3 axis = (*rotate)["axis"].vec3();
+    const Vec3 axis = (*rotate)["axis"].vec3();
     const double degrees = (*rotate)["degrees"].number();
-    // Scale first so that tiny but non-zero axes normalize without underflow.
-    const double largest = glm::max(std::abs(axis.x), glm::max(std::abs(axis.y), std::abs(axis.z)));
-    if (!(largest > 0.0)) (*rotate)["axis"].fail("rotation axis must not have zero length");
-    axis = glm::normalize(axis / largest);
+    if (axis == Vec3(0.0)) (*rotate)["axis"].fail("rotation axis must not have zero length");
     // fmod keeps the angle exact for whole turns and sin/cos accurate for huge ones.
-    pose.rotation = glm::angleAxis(glm::radians(std::fmod(degrees, 720.0)), axis);
+    pose.rotation = glm::angleAxis(glm::radians(std::fmod(degrees, 720.0)), unitVector(axis));
   }
   return pose;
 }
@@ -351,8 +357,12 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
   const std::string file = origin.string();
   try {
     const json document = parseJson(text, file);
-    Scene scene = SceneReader(file, origin.parent_path()).read(JsonCursor(document, file));
-    scene.contentHash = fnv1a64Hex(text);
+    // Of the text alone when the scene reads no OBJ file, as before OBJ files counted: the
+    // references of such scenes, named by their hash, stay theirs.
+    ContentHash hash;
+    hash.add(text);
+    Scene scene = SceneReader(file, origin.parent_path(), hash).read(JsonCursor(document, file));
+    scene.contentHash = hash.hex();
     return scene;
   } catch (const json::exception& e) {
     // Anything the cursor's checks did not anticipate.
@@ -363,15 +373,7 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
 Scene loadScene(const std::filesystem::path& path) {
   if (path == "-")
     throw InputError("-", "a scene is read from its file, not from stdin: give the file's path");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path.string(), "is a directory, not a scene file");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError(path.string(), "cannot open scene file");
-  std::ostringstream bytes;
-  bytes << stream.rdbuf();
-  if (stream.bad()) throw InputError(path.string(), "cannot read scene file");
-  Scene scene = parseScene(bytes.str(), path);
+  Scene scene = parseScene(readInputFile(path), path);
   scene.sourceFiles.insert(scene.sourceFiles.begin(), path);
   return scene;
 }

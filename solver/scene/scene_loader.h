@@ -9,7 +9,9 @@ namespace strad {
 
 // Throws InputError naming the file and the JSON pointer of the fault
 // (where = "scenes/x.json:/objects/3/shape/vertices"). sourceFiles holds `path`, then the OBJ
-// files.
+// files. contentHash is fnv1a64Hex of the scene file when it reads no OBJ file, else the
+// ContentHash of its bytes followed by each OBJ file's as a part (addPart), in the order read:
+// every file the scene reads.
 Scene loadScene(const std::filesystem::path& path);
 
 // The same from JSON text already in memory; `origin` names it in errors and is the directory

@@ -51,6 +51,12 @@ inline double maxComponent(const glm::dvec3& v) {
   return glm::max(v.x, glm::max(v.y, v.z));
 }
 
+// v / |v| for any finite v other than 0: scaled by its largest component first, so that tiny
+// vectors normalize without underflow and huge ones without overflow.
+inline Vec3 unitVector(const Vec3& v) {
+  return glm::normalize(v / maxComponent(glm::abs(v)));
+}
+
 inline float maxAbs(const Rgb& c) {
   return glm::max(glm::abs(c.x), glm::max(glm::abs(c.y), glm::abs(c.z)));
 }
