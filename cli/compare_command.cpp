@@ -1,11 +1,10 @@
 // strad compare BASE NEW [limits]: exit 0 within the limits, 1 on a regression, 2 on bad input.
 
-#include <iostream>
-
 #include "cli/command_line.h"
 #include "cli/commands.h"
 #include "solver/report/comparison.h"
 #include "solver/report/sweep_report.h"
+#include "solver/util/atomic_file.h"
 
 namespace strad {
 
@@ -79,7 +78,7 @@ int runCompareCommand(const Arguments& arguments) {
   const Comparison comparison = base.format() == kSweepFormat
                                     ? compareSweeps(base, current, limits)
                                     : compareReports(base, current, limits);
-  std::cout << formatComparison(comparison) << std::flush;
+  writeStdout(formatComparison(comparison));
   return comparison.regressed() ? 1 : 0;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
 
 namespace {
@@ -72,10 +73,15 @@ int dispatch(const std::vector<std::string>& arguments) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A closed pipe (strad solve ... | head) must be a write error, not a signal.
+  // A closed pipe (strad solve ... | head) and the file size limit (ulimit -f) must be write
+  // errors (EPIPE, EFBIG), not signals that kill the process.
   std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
-    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    const int exitCode = dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    // What went to stdout (help, compare's table) must have arrived.
+    strad::writeStdout("");
+    return exitCode;
   } catch (const strad::InputError& e) {
     printError(e.where(), e.what());
     return 2;

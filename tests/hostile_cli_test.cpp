@@ -220,3 +220,75 @@ TEST_CASE("scene_hash covers the OBJ files, and stays the file's hash without th
   writeFile(dir / "mesh.obj", "v 5 0 0\nv 6 0 0\nv 5 2 0\nf 1 2 3\n");
   CHECK(hashOf(scene) != before);
 }
+
+TEST_CASE("under ulimit -f a report is exit 3 naming it, and leaves no temporary file",
+          "[cli][hostile][output]") {
+  const TempDir dir, logs;
+  const fs::path report = dir / "r.json";
+  // 1 block of 512 bytes: a report is larger, the error line is not.
+  const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                               " --report " + shellArgument(report),
+                           logs, "ulimit -f 1; exec ");
+  requireOneErrorLine(run, 3, "resource limit: " + report.string() + ": cannot write: ");
+  CHECK(fs::is_empty(dir.path()));
+}
+
+TEST_CASE("a stale temporary name is passed over, and a name of 245 bytes is written",
+          "[output][hostile]") {
+  const TempDir dir;
+  const fs::path path = dir / "r.json";
+  // What an earlier process of this pid left: a file, and a directory at the next name.
+  const fs::path stale = dir / ("r.json.tmp." + std::to_string(::getpid()));
+  writeFile(stale, "stale");
+  fs::create_directory(stale.string() + ".1");
+  strad::writeFileAtomically(path, "report");
+  CHECK(readFile(path) == "report");
+  CHECK(readFile(stale) == "stale");
+  CHECK(fs::is_directory(stale.string() + ".1"));
+  CHECK_FALSE(fs::exists(stale.string() + ".2"));
+
+  const fs::path longest = dir / (std::string(240, 'r') + ".json");
+  CHECK_NOTHROW(strad::checkWritable(longest));
+  strad::writeFileAtomically(longest, "report");
+  CHECK(readFile(longest) == "report");
+}
+
+TEST_CASE("a report name too long for the file system is exit 2 before solving",
+          "[cli][hostile][output]") {
+  const TempDir dir, logs;
+  const fs::path report = dir / (std::string(251, 'r') + ".json");
+  const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                               " --report " + shellArgument(report),
+                           logs);
+  requireOneErrorLine(run, 2, report.string() + ": file name longer than the 255 bytes");
+  CHECK(fs::is_empty(dir.path()));
+  // 245 bytes is a good name.
+  const fs::path longest = dir / (std::string(240, 'r') + ".json");
+  REQUIRE(runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report " +
+                       shellArgument(longest),
+                   logs)
+              .exitCode == 0);
+  CHECK(json::parse(readFile(longest))["format"] == "strad-report/1");
+}
+
+TEST_CASE("stdout that cannot be written is exit 3 when it has no room", "[cli][hostile]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  writeFile(report, strad::makeSolveReport(strad::test::sampleSolution(),
+                                           strad::test::sampleScene(), strad::test::sampleContext())
+                        .dump());
+  const auto exitCodeToFull = [&dir](const std::string& arguments) {
+    const std::string command = std::string("'") + STRAD_BINARY + "' " + arguments +
+                                " >/dev/full 2>'" + (dir / "err.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    INFO(readFile(dir / "err.txt"));
+    CHECK(readFile(dir / "err.txt").rfind("error: resource limit: stdout: cannot write: ", 0) == 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  CHECK(exitCodeToFull("compare " + shellArgument(report) + " " + shellArgument(report)) == 3);
+  CHECK(exitCodeToFull("solve " + shellArgument(kSquares) + " --mode static" + kCoarse) == 3);
+  CHECK(exitCodeToFull("--help") == 3);
+  const Run device = runStrad(
+      "solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report /dev/full", dir);
+  requireOneErrorLine(device, 3, "resource limit: /dev/full: cannot write: ");
+}

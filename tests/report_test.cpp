@@ -110,13 +110,6 @@ TEST_CASE("a failed write throws InputError and leaves an existing report untouc
   writeReport(report, path.string());
   const std::string before = readFile(path);
 
-  SECTION("the temporary name is taken") {
-    const fs::path blocker = dir / ("r.json.tmp." + std::to_string(::getpid()));
-    fs::create_directory(blocker);
-    CHECK_THROWS_AS(writeReport(json{{"format", "x"}}, path.string()), InputError);
-    CHECK(readFile(path) == before);
-    CHECK(fs::is_directory(blocker));
-  }
   SECTION("the destination is a directory") {
     const fs::path directory = dir / "d";
     fs::create_directories(directory / "inside");
@@ -135,6 +128,7 @@ TEST_CASE("a failed write throws InputError and leaves an existing report untouc
     CHECK_THROWS_AS(checkReportDestination(missing.string()), InputError);
     CHECK_FALSE(fs::exists(dir / "no"));
   }
+  CHECK(readFile(path) == before);
   CHECK_NOTHROW(checkReportDestination(path.string()));
   CHECK_NOTHROW(checkReportDestination("-"));
 }

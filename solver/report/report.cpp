@@ -1,9 +1,6 @@
 #include "solver/report/report.h"
 
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 #include "solver/report/schema.h"
 #include "solver/util/atomic_file.h"
@@ -114,8 +111,7 @@ void writeReport(const nlohmann::json& report, const std::string& destination, i
   requireFiniteNumbers(report);
   const std::string text = report.dump(indent) + "\n";
   if (destination == "-") {
-    std::cout << text << std::flush;
-    if (!std::cout) throw InputError("-", "cannot write the report to stdout");
+    writeStdout(text);
     return;
   }
   writeFileAtomically(destination, text);

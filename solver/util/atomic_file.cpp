@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
+#include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -21,18 +23,36 @@ std::string errnoText() {
   return std::strerror(errno);
 }
 
-void writeAll(int fd, std::string_view bytes) {
+// A write that failed for want of room: a full disk or quota, or the file size limit (ulimit
+// -f; main ignores SIGXFSZ so that the write fails with EFBIG rather than kill the process).
+bool outOfRoom(int error) {
+  return error == ENOSPC || error == EDQUOT || error == EFBIG;
+}
+
+// Throws for a failed write to `shownName` with errno `error`: ResourceError (exit 3) when the
+// output had no room, else InputError.
+[[noreturn]] void throwWriteFailure(const std::string& shownName, int error) {
+  const std::string reason = std::strerror(error);
+  if (outOfRoom(error))
+    throw ResourceError(shownName + ": cannot write: " + reason +
+                        (error == EFBIG ? " (the file size limit, ulimit -f)" : ""));
+  throw InputError(shownName, "cannot write: " + reason);
+}
+
+// Writes all of `bytes`; returns 0, or the errno of the write that failed.
+int writeAll(int fd, std::string_view bytes) {
   const char* data = bytes.data();
   size_t left = bytes.size();
   while (left > 0) {
     const ssize_t written = ::write(fd, data, left);
     if (written < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error(errnoText());
+      return errno;
     }
     data += written;
     left -= static_cast<size_t>(written);
   }
+  return 0;
 }
 
 std::filesystem::path directoryOf(const std::filesystem::path& file) {
@@ -52,42 +72,93 @@ void syncDirectory(const std::filesystem::path& directory) {
 void writeThrough(const std::filesystem::path& path, std::string_view bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path.string(), "cannot open for writing: " + errnoText());
-  std::string failure;
-  try {
-    writeAll(fd, bytes);
-  } catch (const std::runtime_error& e) {
-    failure = e.what();
-  }
-  if (::close(fd) != 0 && failure.empty()) failure = errnoText();
-  if (!failure.empty()) throw InputError(path.string(), "cannot write: " + failure);
+  int error = writeAll(fd, bytes);
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) throwWriteFailure(path.string(), error);
 }
+
+// The names a temporary file beside `destination` tries, in turn: the destination's name (its
+// first bytes, so that the temporary name stays within the directory's limit on names
+// whatever the destination's), ".tmp.", the process id, and from the second on ".N". A name
+// taken (a stale file of an earlier process that had the same id) is passed over.
+constexpr int kTemporaryNames = 100;
+// Room for ".tmp.", a process id of up to 10 digits and ".99".
+constexpr size_t kTemporarySuffixBytes = 18;
+
+std::filesystem::path temporaryName(const std::filesystem::path& destination, int attempt) {
+  const std::filesystem::path directory = directoryOf(destination);
+  const long nameMax = ::pathconf(directory.c_str(), _PC_NAME_MAX);
+  const size_t limit = nameMax > long(kTemporarySuffixBytes) ? size_t(nameMax) : 255;
+  std::string stem = destination.filename().string();
+  if (stem.size() > limit - kTemporarySuffixBytes) {
+    stem.resize(limit - kTemporarySuffixBytes);
+    // Not inside a UTF-8 sequence: drop its continuation bytes and its lead byte.
+    while (!stem.empty() && (static_cast<unsigned char>(stem.back()) & 0xC0) == 0x80)
+      stem.pop_back();
+    if (!stem.empty() && static_cast<unsigned char>(stem.back()) >= 0xC0) stem.pop_back();
+  }
+  std::string name = stem + ".tmp." + std::to_string(::getpid());
+  if (attempt > 0) name += "." + std::to_string(attempt);
+  return directory / name;
+}
+
+// A new temporary file beside a destination, removed on SIGINT, SIGTERM and SIGHUP while it
+// lives and by its destructor unless it was renamed.
+class TemporaryFile {
+ public:
+  // Throws InputError(shownName, ...) when no temporary file can be made there.
+  TemporaryFile(const std::filesystem::path& destination, const std::string& shownName) {
+    for (int attempt = 0; attempt < kTemporaryNames; ++attempt) {
+      path_ = temporaryName(destination, attempt);
+      // Installed first: a signal between creating the file and guarding it would leave it.
+      try {
+        removeOnSignal_.emplace(path_.string());
+      } catch (const std::length_error&) {
+        throw InputError(shownName, "file name too long");
+      }
+      fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+      if (fd_ >= 0) return;
+      const int error = errno;
+      removeOnSignal_.reset();
+      if (outOfRoom(error)) throwWriteFailure(shownName, error);
+      if (error != EEXIST)
+        throw InputError(shownName, "cannot create file: " + std::string(std::strerror(error)));
+    }
+    throw InputError(shownName, "cannot create file: the temporary names up to " +
+                                    path_.filename().string() + " are all taken");
+  }
+  ~TemporaryFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!renamed_) ::unlink(path_.c_str());
+  }
+  TemporaryFile(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(const TemporaryFile&) = delete;
+
+  // Writes, syncs and closes the file, then renames it to `destination`; returns 0, or the
+  // errno of the step that failed.
+  int replace(const std::filesystem::path& destination, std::string_view bytes) {
+    int error = writeAll(fd_, bytes);
+    if (error == 0 && ::fsync(fd_) != 0) error = errno;
+    if (::close(fd_) != 0 && error == 0) error = errno;
+    fd_ = -1;
+    if (error == 0 && ::rename(path_.c_str(), destination.c_str()) != 0) error = errno;
+    renamed_ = error == 0;
+    return error;
+  }
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  bool renamed_ = false;
+  std::optional<RemoveOnSignal> removeOnSignal_;
+};
 
 void replaceRegularFile(const std::filesystem::path& destination, std::string_view bytes,
                         const std::string& shownName) {
-  const std::filesystem::path temporary =
-      directoryOf(destination) /
-      (destination.filename().string() + ".tmp." + std::to_string(::getpid()));
-  std::optional<RemoveOnSignal> removeOnSignal;
-  try {
-    removeOnSignal.emplace(temporary.string());
-  } catch (const std::length_error&) {
-    throw InputError(shownName, "file name too long");
-  }
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(shownName, "cannot create file: " + errnoText());
-  std::string failure;
-  try {
-    writeAll(fd, bytes);
-    if (::fsync(fd) != 0) failure = errnoText();
-  } catch (const std::runtime_error& e) {
-    failure = e.what();
-  }
-  if (::close(fd) != 0 && failure.empty()) failure = errnoText();
-  if (failure.empty() && ::rename(temporary.c_str(), destination.c_str()) != 0)
-    failure = errnoText();
-  if (!failure.empty()) {
-    ::unlink(temporary.c_str());
-    throw InputError(shownName, "cannot write file: " + failure);
+  {
+    TemporaryFile temporary(destination, shownName);
+    if (const int error = temporary.replace(destination, bytes))
+      throwWriteFailure(shownName, error);
   }
   syncDirectory(directoryOf(destination));
 }
@@ -122,6 +193,13 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
   replaceRegularFile(followSymlinks(path), bytes, path.string());
 }
 
+void writeStdout(std::string_view bytes) {
+  errno = 0;
+  std::cout.flush();
+  if (!std::cout) throwWriteFailure("stdout", errno != 0 ? errno : EIO);
+  if (const int error = writeAll(STDOUT_FILENO, bytes)) throwWriteFailure("stdout", error);
+}
+
 void checkWritable(const std::filesystem::path& path) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);
@@ -131,11 +209,22 @@ void checkWritable(const std::filesystem::path& path) {
       throw InputError(path.string(), "is not writable: " + errnoText());
     return;
   }
-  const std::filesystem::path directory = directoryOf(followSymlinks(path));
+  const std::filesystem::path destination = followSymlinks(path);
+  const std::filesystem::path directory = directoryOf(destination);
   if (!std::filesystem::is_directory(directory, error))
     throw InputError(path.string(), "directory " + directory.string() + " does not exist");
   if (::access(directory.c_str(), W_OK) != 0)
     throw InputError(path.string(), "directory " + directory.string() + " is not writable");
+  // Names the rename would refuse at the end.
+  const long nameMax = ::pathconf(directory.c_str(), _PC_NAME_MAX);
+  if (nameMax > 0 && destination.filename().native().size() > size_t(nameMax))
+    throw InputError(path.string(), "file name longer than the " + std::to_string(nameMax) +
+                                        " bytes the file system allows");
+  if (destination.native().size() >= PATH_MAX)
+    throw InputError(path.string(), "path longer than the " + std::to_string(PATH_MAX - 1) +
+                                        " bytes the system allows");
+  // And the temporary file, made and removed: what the write will do first.
+  const TemporaryFile probe(destination, path.string());
 }
 
 void checkNotAnInput(const std::filesystem::path& output,

@@ -10,13 +10,24 @@ namespace strad {
 // Writes `bytes` to `path`. A regular file (or a new one) is written to a temporary name in the
 // same directory, fsync'ed and renamed over it, so a reader sees the old file or the whole new
 // one; the temporary file is removed on failure and on SIGINT, SIGTERM or SIGHUP during the
-// write (RemoveOnSignal). A symlink, or a chain of them, is followed: the file at its end is
-// replaced and the links stay. A device or a FIFO is written straight through, never replaced.
-// Throws InputError(path, reason).
+// write (RemoveOnSignal). The temporary name is the destination's (its first bytes, so that it
+// fits the directory's limit on names), ".tmp.", the process id and, when that name is taken
+// (left by an earlier process of the same id), ".1", ".2" and so on. A symlink, or a chain of
+// them, is followed: the file at its end is replaced and the links stay. A device or a FIFO is
+// written straight through, never replaced. Throws ResourceError when the output has no room
+// (ENOSPC, EDQUOT, EFBIG: a full disk or quota, the file size limit), else InputError(path,
+// reason).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
+// Writes `bytes` to stdout (after what std::cout holds) and flushes it. Throws as a write to a
+// file does: ResourceError when stdout has no room (a full disk, /dev/full, the file size
+// limit), else InputError("stdout", reason), as for a closed pipe.
+void writeStdout(std::string_view bytes);
+
 // Throws InputError(path, reason) when a file obviously cannot be written there (its directory
-// does not exist or is not writable, or it is a directory), so a long solve is not wasted.
+// does not exist or is not writable, it is a directory, its name or path is too long, or the
+// temporary file cannot be made beside it: made and removed to see), so a long solve is not
+// wasted.
 void checkWritable(const std::filesystem::path& path);
 
 // Throws InputError(output, reason) when `output` is one of `inputs` (the same file, through
