@@ -17,10 +17,23 @@ Solution solveInMode(const SolveSetup& setup, Mode mode, const SolutionObserver&
   return solution;
 }
 
-LoadedReference::LoadedReference(const std::string& path, const Scene& scene)
+namespace {
+
+// The grid of `reference`, once it is known to fit the cap with the leaf and smooth radiosity
+// of the reference and of a solution at each of its frames.
+EvaluationGrid gridOf(const Reference& reference, const Scene& scene, uint64_t maxMemoryBytes) {
+  EvaluationGrid::checkMemoryCap(scene, reference.gridSpacing,
+                                 4.0 * double(reference.samples.frames.size()), maxMemoryBytes);
+  return EvaluationGrid::withSpacing(scene, reference.gridSpacing);
+}
+
+}  // namespace
+
+LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
+                                 uint64_t maxMemoryBytes)
     : file(path),
       reference(readReference(JsonDocument(path, kReferenceFormat), scene)),
-      grid(EvaluationGrid::withSpacing(scene, reference.gridSpacing)),
+      grid(gridOf(reference, scene, maxMemoryBytes)),
       summary(referenceSummaryToJson(reference, path)) {}
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {

@@ -82,6 +82,12 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
   r.coarsestSettings = coarsened(r.coarserSettings, plan.coarserFactor);
   std::vector<int> frames;
   for (int k = 0; k < scene.animation.frames; k += plan.stride) frames.push_back(k);
+  // Held at once, in radiosities (12 bytes) per point and frame: the leaf and smooth radiosity
+  // of the three solves (6), and the reference's two again as JSON numbers (3 of 16 bytes: 4
+  // each) and as text (3 of about 10 bytes: 3 each).
+  constexpr double kValuesPerFrame = 6 + 2 * 4 + 2 * 3;
+  EvaluationGrid::checkMemoryCap(scene, plan.gridSpacing, kValuesPerFrame * double(frames.size()),
+                                 plan.settings.maxMemoryBytes);
   const EvaluationGrid grid = EvaluationGrid::withSpacing(scene, plan.gridSpacing);
   GridFrames coarser, coarsest;
   {

@@ -18,6 +18,7 @@
 #include "solver/scene/scene_loader.h"
 #include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
+#include "solver/util/memory_cap.h"
 #include "solver/util/parallel.h"
 
 namespace strad {
@@ -141,6 +142,10 @@ int runRenderCommand(const Arguments& arguments) {
                                             : "frames 0 to " + std::to_string(frameCount - 1)) +
                            ")");
 
+  enforceMemoryCap(settings.maxMemoryBytes,
+                   estimatedFrameBytes(render.width, render.height, sideBySide),
+                   "the images of a frame of " + std::to_string(render.width) + " x " +
+                       std::to_string(render.height) + " pixels (estimated)");
   const ThreadLimit threads(settings.threads);
   const SolveSetup setup(scene, settings);
   // Static frames are solved one at a time, each freed before the next; a space-time solve

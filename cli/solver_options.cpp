@@ -90,7 +90,8 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
   commandLine.addOption(
       "--max-memory", "BYTES",
       "stop with exit 3 when the hierarchy's elements and links, the estimated visibility "
-      "structures or the process's resident set reach BYTES (suffix K, M or G for KiB, MiB, "
+      "structures, an evaluation grid or rendered images (estimated before they are made) or "
+      "the process's resident set reach BYTES (suffix K, M or G for KiB, MiB, "
       "GiB; default 80 % of physical memory, here " +
           formatBytes(settings->maxMemoryBytes) + ")",
       [settings](const std::string& v) {

@@ -292,3 +292,53 @@ TEST_CASE("stdout that cannot be written is exit 3 when it has no room", "[cli][
       "solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report /dev/full", dir);
   requireOneErrorLine(device, 3, "resource limit: /dev/full: cannot write: ");
 }
+
+TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before they are built",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  for (const char* spacing : {"1e-6", "1e-300"}) {
+    INFO(spacing);
+    const Run run = runStrad("reference " + shellArgument(kSquares) + " --grid-spacing " + spacing +
+                                 " --max-memory 50M --report " + shellArgument(report) + kCoarse,
+                             dir);
+    requireOneErrorLine(run, 3, "resource limit: the evaluation grid of ");
+    CHECK(run.err.find("(--max-memory)") != std::string::npos);
+  }
+  const Run images = runStrad("render " + shellArgument(kSquares) +
+                                  " --side-by-side --frame 0 --width 4096 --height 4096 "
+                                  "--max-memory 50M --out " +
+                                  shellArgument(dir / "big.png") + kCoarse,
+                              dir);
+  requireOneErrorLine(images, 3, "resource limit: the images of a frame of 4096 x 4096 pixels");
+  CHECK_FALSE(fs::exists(report));
+  CHECK_FALSE(fs::exists(dir / "big.png"));
+}
+
+TEST_CASE(
+    "a reference whose grid is beyond --max-memory or edited to a tiny spacing is refused "
+    "before solving",
+    "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path reference = dir / "ref.json";
+  REQUIRE(runStrad("reference " + shellArgument(kSquares) + " --grid-spacing 0.5 --report " +
+                       shellArgument(reference) + kCoarse,
+                   dir)
+              .exitCode == 0);
+  const std::string judged = "solve " + shellArgument(kSquares) + " --mode static" + kCoarse;
+  // Checked with the resident set, which 1 MiB is below: the grid's check is the first.
+  const Run capped =
+      runStrad(judged + " --reference " + shellArgument(reference) + " --max-memory 1M", dir);
+  requireOneErrorLine(capped, 3, "resource limit: ");
+  CHECK(capped.err.find("the evaluation grid of 8 points") != std::string::npos);
+
+  // The grid is counted, not built: its points no longer match the file's.
+  json edited = json::parse(readFile(reference));
+  edited["grid"]["spacing_m"] = 1e-7;
+  const fs::path tiny = writeScene(dir, "tiny-ref.json", edited);
+  requireOneErrorLine(runStrad(judged + " --reference " + shellArgument(tiny), dir), 2,
+                      tiny.string() + ":/grid/points: the scene's grid at this spacing has");
+  requireOneErrorLine(
+      runStrad("sweep " + shellArgument(kSquares) + " --reference " + shellArgument(tiny), dir), 2,
+      tiny.string() + ":/grid/points");
+}

@@ -1,10 +1,14 @@
 #include "solver/analysis/evaluation_grid.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <stdexcept>
 
 #include "solver/analysis/radiosity_lookup.h"
+#include "solver/util/error.h"
+#include "solver/util/format.h"
+#include "solver/util/memory_cap.h"
 
 namespace strad {
 
@@ -17,6 +21,28 @@ Polygon localPolygon(const Face& face) {
   return local;
 }
 
+// A face's grid at a spacing: nu x nv points of its parameter domain, in double since a tiny
+// spacing gives counts beyond any integer. u runs along the first edge; v along the last (quads)
+// or the second (triangles, whose grid is one square grid clipped to u + v < 1, so both sides
+// take the longer count).
+struct FaceGrid {
+  double nu, nv;
+  bool triangle;
+  // nu nv on a quad; on a triangle the n (n - 1) / 2 points with i + j + 1 < n.
+  double points() const { return triangle ? nu * (nu - 1) / 2 : nu * nv; }
+};
+
+FaceGrid faceGrid(const Face& face, double spacing) {
+  static constexpr double kMinPerSide = 2;
+  const auto perSide = [spacing](double length) {
+    return std::max(kMinPerSide, std::ceil(length / spacing));
+  };
+  const double u = glm::length(face.local[1] - face.local[0]);
+  const double v = glm::length(face.local[face.vertexCount - 1] - face.local[0]);
+  if (face.vertexCount == 4) return {perSide(u), perSide(v), false};
+  return {perSide(std::max(u, v)), perSide(std::max(u, v)), true};
+}
+
 }  // namespace
 
 EvaluationGrid::EvaluationGrid(const Scene& scene, int pointsPerSide) {
@@ -25,35 +51,42 @@ EvaluationGrid::EvaluationGrid(const Scene& scene, int pointsPerSide) {
 
 EvaluationGrid EvaluationGrid::withSpacing(const Scene& scene, double spacing) {
   if (!(spacing > 0)) throw std::invalid_argument("grid spacing must be > 0");
-  static constexpr int kMinPerSide = 2;
-  const auto perSide = [spacing](double length) {
-    return std::max(kMinPerSide, int(std::ceil(length / spacing)));
-  };
+  // Past int's counts per side, which no memory would hold anyway.
+  if (pointCount(scene, spacing) > uint64_t(INT_MAX))
+    throw ResourceError("an evaluation grid of more than 2^31 points, at spacing " +
+                        formatNumber(spacing) + " m");
   EvaluationGrid grid;
   for (uint32_t f = 0; f < scene.faces.size(); ++f) {
-    const Face& face = scene.faces[f];
-    // u runs along the first edge; v along the last (quads) or the second (triangles, whose
-    // grid is one square grid clipped to u + v < 1, so both sides take the longer count).
-    const double u = glm::length(face.local[1] - face.local[0]);
-    const double v = glm::length(face.local[face.vertexCount - 1] - face.local[0]);
-    if (face.vertexCount == 4)
-      grid.addFace(scene, f, perSide(u), perSide(v));
-    else
-      grid.addFace(scene, f, perSide(std::max(u, v)), perSide(std::max(u, v)));
+    const FaceGrid face = faceGrid(scene.faces[f], spacing);
+    grid.addFace(scene, f, int(face.nu), int(face.nv));
   }
   return grid;
+}
+
+uint64_t EvaluationGrid::pointCount(const Scene& scene, double spacing) {
+  double points = 0;  // exact below 2^53
+  for (const Face& face : scene.faces) points += faceGrid(face, spacing).points();
+  return points < 0x1p63 ? uint64_t(points) : uint64_t(1) << 63;
+}
+
+void EvaluationGrid::checkMemoryCap(const Scene& scene, double spacing, double valuesPerPoint,
+                                    uint64_t capBytes) {
+  const uint64_t points = pointCount(scene, spacing);
+  const double bytes = double(points) * (sizeof(GridPoint) + valuesPerPoint * sizeof(Rgb));
+  enforceMemoryCap(capBytes, bytes < 0x1p63 ? uint64_t(bytes) : uint64_t(1) << 63,
+                   "the evaluation grid of " + std::to_string(points) + " points at spacing " +
+                       formatNumber(spacing) + " m and its samples (estimated)");
 }
 
 void EvaluationGrid::addFace(const Scene& scene, uint32_t f, int nu, int nv) {
   const Face& face = scene.faces[f];
   const double area = localPolygon(face).area();
   std::vector<Vec2> uvs;
+  // On triangles (barycentric parameters, nu = nv) only the grid points inside count, those
+  // with (i + 0.5) / nu + (j + 0.5) / nu < 1: in integers, as pointCount counts them.
   for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      const Vec2 uv((i + 0.5) / nu, (j + 0.5) / nv);
-      // On triangles (barycentric parameters) only the grid points inside count.
-      if (face.vertexCount == 4 || uv.x + uv.y < 1.0) uvs.push_back(uv);
-    }
+    for (int j = 0; j < nv; ++j)
+      if (face.vertexCount == 4 || i + j + 1 < nu) uvs.emplace_back((i + 0.5) / nu, (j + 0.5) / nv);
   // Equal weights: the bilinear map of a planar quad is close to area-uniform, and the
   // points inside a triangle cover it evenly.
   const bool emits = scene.materialOf(f).emits();

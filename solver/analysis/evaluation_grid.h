@@ -29,6 +29,14 @@ class EvaluationGrid {
   // What an area-weighted RMS over the whole scene needs, where a fixed count per face leaves
   // the large faces, which hold most of the area, with a handful of points.
   static EvaluationGrid withSpacing(const Scene& scene, double spacing);
+  // The number of points withSpacing(scene, spacing) makes, counted without making them (at
+  // most 2^63): a tiny spacing makes more than memory holds.
+  static uint64_t pointCount(const Scene& scene, double spacing);
+  // Throws ResourceError (enforceMemoryCap) when the grid at `spacing`, with `valuesPerPoint`
+  // radiosities (Rgb) per point held beside it (its samples, in every form kept), would reach
+  // `capBytes`: before the grid is built.
+  static void checkMemoryCap(const Scene& scene, double spacing, double valuesPerPoint,
+                             uint64_t capBytes);
 
   const std::vector<GridPoint>& points() const { return points_; }
 

@@ -87,6 +87,13 @@ Image8 readPng(const std::filesystem::path& path) {
   return image;
 }
 
+uint64_t estimatedFrameBytes(int width, int height, bool sideBySide) {
+  const uint64_t pixels = uint64_t(width) * uint64_t(height);
+  const uint64_t composed = sideBySide ? (3 * uint64_t(width) + 2 * kPanelGap) * height : pixels;
+  const uint64_t linear = (sideBySide ? 2 * pixels + composed : pixels) * sizeof(Rgb);
+  return linear + 2 * 3 * composed;
+}
+
 Image composeSideBySide(const Image& a, const Image& b, float differenceScale) {
   if (a.width() != b.width() || a.height() != b.height())
     throw std::invalid_argument("composeSideBySide: images of different sizes");

@@ -44,6 +44,12 @@ void writePng(const Image8& image, const std::filesystem::path& path);
 // Reads any PNG as 8-bit RGB. Throws InputError(path, ...) when it cannot.
 Image8 readPng(const std::filesystem::path& path);
 
+// The bytes that rendering one width x height frame and writing it as a PNG hold at their
+// peak, estimated: the linear image (for a side-by-side comparison, both renderings and the
+// three panels composed of them), its 8-bit image and the PNG's bytes (taken as large as the
+// 8-bit image: PNG's compression can gain nothing on noise).
+uint64_t estimatedFrameBytes(int width, int height, bool sideBySide);
+
 // Three panels left to right, separated by black gaps: a, b, and |a - b| times
 // differenceScale (per channel), for comparing the frame-by-frame and space-time renderings of
 // a frame. The images must have the same size.

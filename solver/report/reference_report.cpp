@@ -122,7 +122,7 @@ Reference readReference(const JsonDocument& document, const Scene& scene) {
   const JsonCursor grid = c["grid"];
   r.gridSpacing = grid["spacing_m"].number();
   if (!(r.gridSpacing > 0)) grid["spacing_m"].fail("must be > 0");
-  const size_t points = EvaluationGrid::withSpacing(scene, r.gridSpacing).points().size();
+  const uint64_t points = EvaluationGrid::pointCount(scene, r.gridSpacing);
   if (grid["points"].count() != points)
     grid["points"].fail("the scene's grid at this spacing has " + std::to_string(points) +
                         " points");
