@@ -30,10 +30,10 @@ EvaluationGrid gridOf(const Reference& reference, const Scene& scene, uint64_t m
 }  // namespace
 
 LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
-                                 uint64_t maxMemoryBytes)
+                                 const SolverSettings& settings)
     : file(path),
       reference(readReference(JsonDocument(path, kReferenceFormat), scene)),
-      grid(gridOf(reference, scene, maxMemoryBytes)),
+      grid(gridOf(reference, scene, settings.maxMemoryBytes)),
       summary(referenceSummaryToJson(reference, path)) {}
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {

@@ -18,9 +18,9 @@ Solution solveInMode(const SolveSetup& setup, Mode mode, const SolutionObserver&
 // A reference file read for `scene` (InputError naming the file when it is not one of it),
 // with the grid it was sampled on and the summary reports carry. ResourceError, before the
 // grid is built, when the grid and the samples of the reference and of a solution judged
-// against it would reach `maxMemoryBytes`.
+// against it would reach the cap of `settings` (maxMemoryBytes).
 struct LoadedReference {
-  LoadedReference(const std::string& file, const Scene& scene, uint64_t maxMemoryBytes);
+  LoadedReference(const std::string& file, const Scene& scene, const SolverSettings& settings);
 
   std::string file;
   Reference reference;

@@ -36,7 +36,7 @@ int runSolveCommand(const Arguments& arguments) {
                      return makeSolveReport(solveInMode(setup, *mode), scene, context);
                    }
                    // Read before solving: a bad reference must not cost a solve.
-                   const LoadedReference reference(referencePath, scene, settings.maxMemoryBytes);
+                   const LoadedReference reference(referencePath, scene, settings);
                    const SolveSetup setup(scene, settings);
                    const JudgedSolution judged = solveJudged(setup, *mode, reference);
                    nlohmann::json report = makeSolveReport(judged.solution, scene, context);

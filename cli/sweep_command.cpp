@@ -138,19 +138,19 @@ int runSweepCommand(const Arguments& arguments) {
   std::vector<std::string> inputs = plan.collect.value_or(std::vector<std::string>{});
   inputs.push_back(plan.referencePath);
   refuseInputAsReport(destination, inputs);
-  solveAndReport(
-      scenePath, plan.settings, destination,
-      [&plan](const Scene& scene, const ReportContext& context) {
-        const LoadedReference reference(plan.referencePath, scene, plan.settings.maxMemoryBytes);
-        std::vector<SweepRun> runs;
-        if (plan.collect) {
-          for (const std::string& path : *plan.collect)
-            runs.push_back(readJudgedReport(path, scene, reference));
-        } else {
-          runs = solveEveryCombination(scene, plan, reference);
-        }
-        return makeSweepReport(runs, reference.summary, plan.errorLevels, scene, context);
-      });
+  solveAndReport(scenePath, plan.settings, destination,
+                 [&plan](const Scene& scene, const ReportContext& context) {
+                   const LoadedReference reference(plan.referencePath, scene, plan.settings);
+                   std::vector<SweepRun> runs;
+                   if (plan.collect) {
+                     for (const std::string& path : *plan.collect)
+                       runs.push_back(readJudgedReport(path, scene, reference));
+                   } else {
+                     runs = solveEveryCombination(scene, plan, reference);
+                   }
+                   return makeSweepReport(runs, reference.summary, plan.errorLevels, scene,
+                                          context);
+                 });
   return 0;
 }
 

@@ -45,8 +45,9 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
                                const RadiosityDifference& reflectorError, const Scene& scene,
                                const ReportContext& context);
 
-// Writes `report` to `destination`: stdout when it is "-", otherwise with writeFileAtomically.
-// Throws InputError(destination, reason).
+// Writes `report` to `destination`: stdout when it is "-" (writeStdout), otherwise with
+// writeFileAtomically. Throws ResourceError when the output has no room, else
+// InputError(destination, reason).
 // `indent` as nlohmann's dump: 2 for reports people read, -1 (one line) for bulk data such as a
 // reference's radiosities, where indentation would double the file.
 void writeReport(const nlohmann::json& report, const std::string& destination, int indent = 2);
@@ -58,8 +59,9 @@ void checkReportDestination(const std::string& destination);
 // A JSON file read whole, with its name kept for the cursors into it.
 class JsonDocument {
  public:
-  // Strict JSON (JsonCursor's parseJson) with "format": `format` (or one of `formats`); throws
-  // InputError naming the file (and a JSON pointer) otherwise.
+  // Strict JSON (JsonCursor's parseJson) with "format": `format` (or one of `formats`), read
+  // from a regular file (readInputFile); throws InputError naming the file (and a JSON pointer)
+  // otherwise.
   JsonDocument(const std::filesystem::path& path, const std::string& format);
   JsonDocument(const std::filesystem::path& path, const std::vector<std::string>& formats);
   JsonDocument(const JsonDocument&) = delete;
