@@ -92,7 +92,7 @@ std::filesystem::path temporaryName(const std::filesystem::path& destination, in
   std::string stem = destination.filename().string();
   if (stem.size() > limit - kTemporarySuffixBytes) {
     stem.resize(limit - kTemporarySuffixBytes);
-    // Not inside a UTF-8 sequence: drop its continuation bytes and its lead byte.
+    // Not inside a UTF-8 sequence: a last character beyond ASCII goes, cut or whole.
     while (!stem.empty() && (static_cast<unsigned char>(stem.back()) & 0xC0) == 0x80)
       stem.pop_back();
     if (!stem.empty() && static_cast<unsigned char>(stem.back()) >= 0xC0) stem.pop_back();
