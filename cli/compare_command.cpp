@@ -1,6 +1,5 @@
 // strad compare BASE NEW [limits]: exit 0 within the limits, 1 on a regression, 2 on bad input.
 
-#include <iostream>
 #include <set>
 #include <type_traits>
 
@@ -8,6 +7,7 @@
 #include "cli/commands.h"
 #include "solver/report/comparison.h"
 #include "solver/report/sweep_report.h"
+#include "solver/util/atomic_file.h"
 
 namespace strad {
 
@@ -88,7 +88,7 @@ int runCompareCommand(const Arguments& arguments) {
                                        " reports (only to " + limit.names +
                                        "): compare would not check it");
   const Comparison comparison = compareReports(base, current, limits);
-  std::cout << formatComparison(comparison) << std::flush;
+  writeStdout(formatComparison(comparison));
   return comparison.regressed() ? 1 : 0;
 }
 

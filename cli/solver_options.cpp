@@ -12,6 +12,14 @@
 
 namespace strad {
 
+namespace {
+
+// More worker threads than this are a typo: each takes a stack, and Embree and TBB fail to
+// start two billion of them as running out of memory.
+constexpr int kMaxThreads = 1024;
+
+}  // namespace
+
 std::string epsHelp() {
   return "refinement threshold, relative: a link is refined while the oracle's estimate of the "
          "error it makes in its receiver's radiosity exceeds X times the brightest face's "
@@ -82,7 +90,8 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
   commandLine.addOption(
       "--max-memory", "BYTES",
       "stop with exit 3 when the hierarchy's elements and links, the estimated visibility "
-      "structures or the process's resident set reach BYTES (suffix K, M or G for KiB, MiB, "
+      "structures, an evaluation grid or rendered images (estimated before they are made) or "
+      "the process's resident set reach BYTES (suffix K, M or G for KiB, MiB, "
       "GiB; default 80 % of physical memory, here " +
           formatBytes(settings->maxMemoryBytes) + ")",
       [settings](const std::string& v) {
@@ -91,10 +100,10 @@ void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {
   commandLine.addOption(
       "--threads", "N",
       "worker threads, 0 for all cores; every count gives the same numbers, only the time "
-      "changes (default " +
-          std::to_string(settings->threads) + ")",
+      "changes (0 to " +
+          std::to_string(kMaxThreads) + "; default " + std::to_string(settings->threads) + ")",
       [settings](const std::string& v) {
-        settings->threads = parseInteger("--threads", v, 0);
+        settings->threads = parseInteger("--threads", v, 0, kMaxThreads);
         settings->given->insert("threads");
       });
   commandLine.addOption("--tolerance", "X",

@@ -192,7 +192,7 @@ int runSweepCommand(const Arguments& arguments) {
   refuseInputAsReport(destination, inputs);
   solveAndReport(scenePath, plan.settings, destination,
                  [&plan](const Scene& scene, const ReportContext& context) {
-                   const LoadedReference reference(plan.referencePath, scene);
+                   const LoadedReference reference(plan.referencePath, scene, plan.settings);
                    std::vector<SweepRun> runs;
                    if (plan.collect) {
                      runs = collectRuns(*plan.collect, scene, reference);

@@ -1,13 +1,11 @@
 #include "solver/report/report.h"
 
 #include <cmath>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 #include "solver/report/schema.h"
 #include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
+#include "solver/util/input_file.h"
 #include "solver/util/ratio.h"
 
 namespace strad {
@@ -117,8 +115,7 @@ void writeReport(const nlohmann::json& report, const std::string& destination, i
   requireFiniteNumbers(report);
   const std::string text = report.dump(indent) + "\n";
   if (destination == "-") {
-    std::cout << text << std::flush;
-    if (!std::cout) throw InputError("-", "cannot write the report to stdout");
+    writeStdout(text);
     return;
   }
   writeFileAtomically(destination, text);
@@ -134,14 +131,7 @@ JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string&
 JsonDocument::JsonDocument(const std::filesystem::path& path,
                            const std::vector<std::string>& formats)
     : file_(path.string()) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(file_, "is a directory");
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError(file_, "cannot open");
-  std::ostringstream bytes;
-  bytes << stream.rdbuf();
-  if (stream.bad()) throw InputError(file_, "cannot read");
-  json_ = parseJson(bytes.str(), file_);
+  json_ = parseJson(readInputFile(path), file_);
   const JsonCursor root = this->root();
   if (!json_.is_object()) root.fail("not a JSON object");
   const std::string& found = root["format"].string();

@@ -1,0 +1,344 @@
+// The `strad` program against hostile inputs (SPEC section 4): cameras far beyond the scene,
+// grids and images larger than the memory cap, inputs that are devices or FIFOs, OBJ files
+// edited under a scene, the file size limit, stale and long temporary names, out-of-range and
+// hexadecimal numbers, and outputs that cannot be written. Each refused with its exit code and
+// one line naming the file or flag, none crashing.
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "solver/util/atomic_file.h"
+#include "solver/util/content_hash.h"
+#include "tests/sample_report.h"
+#include "tests/support.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using strad::test::readFile;
+using strad::test::Run;
+using strad::test::runStrad;
+using strad::test::TempDir;
+using strad::test::writeFile;
+
+namespace {
+
+const std::string kSquares = strad::test::sceneFile("analytic/parallel-squares.json");
+// Coarse settings: each solve of the squares takes milliseconds.
+const std::string kCoarse = " --min-area 0.05 --eps 0.01 --threads 1";
+
+// A path as one shell word.
+std::string shellArgument(const fs::path& path) {
+  return "'" + path.string() + "'";
+}
+
+void requireOneErrorLine(const Run& run, int exitCode, const std::string& start) {
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exitCode == exitCode);
+  REQUIRE(run.errLines() == 1);
+  CHECK(run.err.rfind("error: " + start, 0) == 0);
+}
+
+json squares() {
+  return json::parse(readFile(kSquares));
+}
+
+// The squares with an OBJ object of `path` (relative to the scene) added.
+json squaresWithObj(const std::string& path) {
+  json scene = squares();
+  scene["objects"].push_back(
+      {{"name", "mesh"}, {"material", "receiver"}, {"shape", {{"type", "obj"}, {"path", path}}}});
+  return scene;
+}
+
+fs::path writeScene(const TempDir& dir, const std::string& name, const json& scene) {
+  const fs::path path = dir / name;
+  writeFile(path, scene.dump(2));
+  return path;
+}
+
+std::string renderOf(const fs::path& scene, const TempDir& dir) {
+  return "render " + shellArgument(scene) + " --mode static --frame 0 --width 8 --height 6 --out " +
+         shellArgument(dir / "out.png") + kCoarse;
+}
+
+}  // namespace
+
+TEST_CASE("integers beyond int, too many threads and hexadecimal numbers say what is allowed",
+          "[cli][hostile]") {
+  const TempDir dir;
+  const std::string squares = shellArgument(kSquares);
+  const std::string render = "render " + squares + " --mode static --frame 0 --out " +
+                             shellArgument(dir / "out.png") + " ";
+  const std::pair<std::string, std::string> cases[] = {
+      {"reference " + squares + " --stride 99999999999",
+       "error: --stride: must lie in [1, 2147483647], got 99999999999"},
+      {render + "--width 2147483648", "error: --width: must lie in [1, 16384], got 2147483648"},
+      {render + "--height 0", "error: --height: must lie in [1, 16384], got 0"},
+      {"solve " + squares + " --mode static --threads 2147483647",
+       "error: --threads: must lie in [0, 1024], got 2147483647"},
+      {"solve " + squares + " --mode static --max-iterations 0",
+       "error: --max-iterations: must be >= 1, got 0"},
+      {"solve " + squares + " --mode static --eps 0x10", "error: --eps: \"0x10\" is not a number"},
+      {"solve " + squares + " --mode static --eps ' 0.1'",
+       "error: --eps: \" 0.1\" is not a number"},
+      {"solve " + squares + " --mode static --eps 0x1p9999",
+       "error: --eps: \"0x1p9999\" is not a number"},
+      {"solve " + squares + " --mode static --rays 0x10",
+       "error: --rays: \"0x10\" is not an integer"},
+      {"solve " + squares + " --mode static --max-memory 0x10M",
+       "error: --max-memory: \"0x10\" is not a number"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    INFO("strad " << arguments);
+    const Run run = runStrad(arguments, dir);
+    CHECK(run.exitCode == 2);
+    CHECK(run.err == message + "\n");
+  }
+  const Run hundred = runStrad(
+      "solve " + squares + " --mode static --threads 1024 --eps 1e-3" + " --min-area 0.05", dir);
+  INFO(hundred.err);
+  CHECK(hundred.exitCode == 0);
+}
+
+TEST_CASE("{frame} is replaced wherever it stands in render's --out", "[render][hostile]") {
+  const TempDir dir, logs;
+  fs::create_directory(dir / "0");
+  REQUIRE(runStrad("render " + shellArgument(kSquares) +
+                       " --mode static --frame 0 --width 8 --height 6 --out " +
+                       shellArgument(dir / "{frame}" / "f{frame}-{frame}.png") + kCoarse,
+                   logs)
+              .exitCode == 0);
+  CHECK(fs::exists(dir / "0" / "f0-0.png"));
+}
+
+TEST_CASE("compare names a differing setting at its JSON pointer", "[cli][hostile]") {
+  const TempDir dir;
+  json report = strad::makeSolveReport(strad::test::sampleSolution(), strad::test::sampleScene(),
+                                       strad::test::sampleContext());
+  const fs::path base = dir / "base.json", other = dir / "k-st.json";
+  writeFile(base, report.dump());
+  report["settings"]["eps"] = 0.02;
+  writeFile(other, report.dump());
+  requireOneErrorLine(runStrad("compare " + shellArgument(base) + " " + shellArgument(other), dir),
+                      2, other.string() + ":/settings/eps: 0.02 but BASE has 0.05");
+}
+TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit 2 at its key",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"position", "1e19"}, {"position", "3.5e38"}, {"position", "1e160"}, {"look_at", "-2e9"}};
+  for (const auto& [key, value] : cases) {
+    INFO(key << " " << value);
+    json scene = squares();
+    scene["camera"][key][0] = std::stod(value);
+    const fs::path path = writeScene(dir, "far.json", scene);
+    requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                        path.string() + ":/camera/" + key + ": " + key +
+                            " components must be at most 1e9 in magnitude");
+  }
+  json scene = squares();
+  scene["camera"]["up"] = {0, 0, 0};
+  fs::path path = writeScene(dir, "up.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/up: up must not be zero");
+  scene = squares();
+  scene["camera"]["look_at"] = scene["camera"]["position"];
+  path = writeScene(dir, "at.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/look_at: look_at must differ from position");
+  CHECK_FALSE(fs::exists(dir / "out.png"));
+}
+
+TEST_CASE("a camera at 1e9 m, and a huge or tiny up and view direction, render", "[render]") {
+  const TempDir dir;
+  json scene = squares();
+  scene["camera"]["position"] = {1e9, 0.5, 0.5};
+  scene["camera"]["up"] = {0, 1e300, 0};
+  REQUIRE(runStrad(renderOf(writeScene(dir, "far.json", scene), dir), dir).exitCode == 0);
+  scene["camera"]["position"] = {0.5, 0.5, 1e-300};
+  scene["camera"]["look_at"] = {0.5, 0.5, 0};
+  scene["camera"]["up"] = {0, 1e-310, 0};
+  const Run tiny = runStrad(renderOf(writeScene(dir, "tiny.json", scene), dir), dir);
+  INFO(tiny.err);
+  CHECK(tiny.exitCode == 0);
+}
+
+TEST_CASE("inputs that are devices, FIFOs or over 1 GiB are exit 2 naming them, not read",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  REQUIRE(::mkfifo((dir / "fifo").c_str(), 0644) == 0);
+  // A FIFO without a writer would block a reader for ever: `timeout` ends a hang.
+  const auto run = [&dir](const std::string& arguments) {
+    return runStrad(arguments, dir, "timeout 20 ");
+  };
+  const std::string solve = " --mode static" + kCoarse;
+  requireOneErrorLine(run("solve " + shellArgument(dir / "fifo") + solve), 2,
+                      (dir / "fifo").string() + ": is a FIFO, not a regular file");
+  requireOneErrorLine(run("solve " + shellArgument(kSquares) + solve + " --reference " +
+                          shellArgument(dir / "fifo")),
+                      2, (dir / "fifo").string() + ": is a FIFO, not a regular file");
+  // Sparse: a size past the bound takes no room on disk.
+  const fs::path huge = dir / "huge.obj";
+  writeFile(huge, "");
+  fs::resize_file(huge, (uint64_t(1) << 30) + 1);
+  const std::pair<std::string, std::string> objects[] = {
+      {"/dev/zero", "is a character device, not a regular file"},
+      {"fifo", "is a FIFO, not a regular file"},
+      {"huge.obj", "is larger than the 1 GiB an input may have"}};
+  for (const auto& [obj, what] : objects) {
+    INFO(obj);
+    const fs::path scene = writeScene(dir, "scene.json", squaresWithObj(obj));
+    requireOneErrorLine(run("solve " + shellArgument(scene) + solve), 2,
+                        scene.string() + ":/objects/2/shape/path: OBJ file \"" +
+                            (obj[0] == '/' ? obj : (dir / obj).string()) + "\" " + what);
+  }
+}
+
+TEST_CASE("scene_hash covers the OBJ files, and stays the file's hash without them",
+          "[cli][hostile][scene]") {
+  const TempDir dir;
+  const auto hashOf = [&dir](const fs::path& scene) {
+    const Run run = runStrad("solve " + shellArgument(scene) + " --mode static" + kCoarse, dir);
+    INFO(run.err);
+    REQUIRE(run.exitCode == 0);
+    return json::parse(run.out)["scene_hash"].get<std::string>();
+  };
+  CHECK(hashOf(kSquares) == strad::fnv1a64Hex(readFile(kSquares)));
+  CHECK(strad::loadScene(strad::test::sceneFile("actor.json")).contentHash == "95e09953d2a71940");
+
+  const fs::path scene = writeScene(dir, "scene.json", squaresWithObj("mesh.obj"));
+  writeFile(dir / "mesh.obj", "v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n");
+  const std::string before = hashOf(scene);
+  CHECK(before != strad::fnv1a64Hex(readFile(scene)));
+  writeFile(dir / "mesh.obj", "v 5 0 0\nv 6 0 0\nv 5 2 0\nf 1 2 3\n");
+  CHECK(hashOf(scene) != before);
+}
+
+TEST_CASE("under ulimit -f a report is exit 3 naming it, and leaves no temporary file",
+          "[cli][hostile][output]") {
+  const TempDir dir, logs;
+  const fs::path report = dir / "r.json";
+  // 1 block of 512 bytes: a report is larger, the error line is not.
+  const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                               " --report " + shellArgument(report),
+                           logs, "ulimit -f 1; exec ");
+  requireOneErrorLine(run, 3, "resource limit: " + report.string() + ": cannot write: ");
+  CHECK(fs::is_empty(dir.path()));
+}
+
+TEST_CASE("a stale temporary name is passed over, and a name of 245 bytes is written",
+          "[output][hostile]") {
+  const TempDir dir;
+  const fs::path path = dir / "r.json";
+  // What an earlier process of this pid left: a file, and a directory at the next name.
+  const fs::path stale = dir / ("r.json.tmp." + std::to_string(::getpid()));
+  writeFile(stale, "stale");
+  fs::create_directory(stale.string() + ".1");
+  strad::writeFileAtomically(path, "report");
+  CHECK(readFile(path) == "report");
+  CHECK(readFile(stale) == "stale");
+  CHECK(fs::is_directory(stale.string() + ".1"));
+  CHECK_FALSE(fs::exists(stale.string() + ".2"));
+
+  const fs::path longest = dir / (std::string(240, 'r') + ".json");
+  CHECK_NOTHROW(strad::checkWritable(longest));
+  strad::writeFileAtomically(longest, "report");
+  CHECK(readFile(longest) == "report");
+}
+
+TEST_CASE("a report name too long for the file system is exit 2 before solving",
+          "[cli][hostile][output]") {
+  const TempDir dir, logs;
+  const fs::path report = dir / (std::string(251, 'r') + ".json");
+  const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                               " --report " + shellArgument(report),
+                           logs);
+  requireOneErrorLine(run, 2, report.string() + ": file name longer than the 255 bytes");
+  CHECK(fs::is_empty(dir.path()));
+  // 245 bytes is a good name.
+  const fs::path longest = dir / (std::string(240, 'r') + ".json");
+  REQUIRE(runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report " +
+                       shellArgument(longest),
+                   logs)
+              .exitCode == 0);
+  CHECK(json::parse(readFile(longest))["format"] == "strad-report/1");
+}
+
+TEST_CASE("stdout that cannot be written is exit 3 when it has no room", "[cli][hostile]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  writeFile(report, strad::makeSolveReport(strad::test::sampleSolution(),
+                                           strad::test::sampleScene(), strad::test::sampleContext())
+                        .dump());
+  const auto exitCodeToFull = [&dir](const std::string& arguments) {
+    const std::string command = std::string("'") + STRAD_BINARY + "' " + arguments +
+                                " >/dev/full 2>'" + (dir / "err.txt").string() + "'";
+    const int status = std::system(command.c_str());
+    INFO(readFile(dir / "err.txt"));
+    CHECK(readFile(dir / "err.txt").rfind("error: resource limit: stdout: cannot write: ", 0) == 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  CHECK(exitCodeToFull("compare " + shellArgument(report) + " " + shellArgument(report)) == 3);
+  CHECK(exitCodeToFull("solve " + shellArgument(kSquares) + " --mode static" + kCoarse) == 3);
+  CHECK(exitCodeToFull("--help") == 3);
+  const Run device = runStrad(
+      "solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report /dev/full", dir);
+  requireOneErrorLine(device, 3, "resource limit: /dev/full: cannot write: ");
+}
+
+TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before they are built",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  for (const char* spacing : {"1e-6", "1e-300"}) {
+    INFO(spacing);
+    const Run run = runStrad("reference " + shellArgument(kSquares) + " --grid-spacing " + spacing +
+                                 " --max-memory 50M --report " + shellArgument(report) + kCoarse,
+                             dir);
+    requireOneErrorLine(run, 3, "resource limit: the evaluation grid of ");
+    CHECK(run.err.find("(--max-memory)") != std::string::npos);
+  }
+  const Run images = runStrad("render " + shellArgument(kSquares) +
+                                  " --side-by-side --frame 0 --width 4096 --height 4096 "
+                                  "--max-memory 50M --out " +
+                                  shellArgument(dir / "big.png") + kCoarse,
+                              dir);
+  requireOneErrorLine(images, 3, "resource limit: the images of a frame of 4096 x 4096 pixels");
+  CHECK_FALSE(fs::exists(report));
+  CHECK_FALSE(fs::exists(dir / "big.png"));
+}
+
+TEST_CASE(
+    "a reference whose grid is beyond --max-memory or edited to a tiny spacing is refused "
+    "before solving",
+    "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path reference = dir / "ref.json";
+  REQUIRE(runStrad("reference " + shellArgument(kSquares) + " --grid-spacing 0.5 --report " +
+                       shellArgument(reference) + kCoarse,
+                   dir)
+              .exitCode == 0);
+  const std::string judged = "solve " + shellArgument(kSquares) + " --mode static" + kCoarse;
+  // Checked with the resident set, which 1 MiB is below: the grid's check is the first.
+  const Run capped =
+      runStrad(judged + " --reference " + shellArgument(reference) + " --max-memory 1M", dir);
+  requireOneErrorLine(capped, 3, "resource limit: ");
+  CHECK(capped.err.find("the evaluation grid of 8 points") != std::string::npos);
+
+  // The grid is counted, not built: its points no longer match the file's.
+  json edited = json::parse(readFile(reference));
+  edited["grid"]["spacing_m"] = 1e-7;
+  const fs::path tiny = writeScene(dir, "tiny-ref.json", edited);
+  requireOneErrorLine(runStrad(judged + " --reference " + shellArgument(tiny), dir), 2,
+                      tiny.string() + ":/grid/points: the scene's grid at this spacing has");
+  requireOneErrorLine(
+      runStrad("sweep " + shellArgument(kSquares) + " --reference " + shellArgument(tiny), dir), 2,
+      tiny.string() + ":/grid/points");
+}
