@@ -56,7 +56,24 @@ JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedRefer
   judged.accuracy =
       errorAgainstReference(reference.grid, reference.reference.samples, sampler.finish());
   judged.evaluationSeconds = sampler.seconds();
+  const SolverSettings& s = judged.solution.settings;
+  warnIfReferenceTooCoarse(judged.accuracy.error.max, reference,
+                           std::string(modeName(mode)) + " at eps " + formatNumber(*s.eps) +
+                               ", min area " + formatNumber(s.minArea) + ", " + s.oracle);
   return judged;
+}
+
+void warnIfReferenceTooCoarse(double error, const LoadedReference& reference,
+                              const std::string& run) {
+  // The self-error bounds the reference's own error from above (its difference from the same
+  // frames solved twice as coarse), so within 2x of it a run's error may be the reference's.
+  const double selfError = reference.reference.selfErrorMax();
+  if (!(error <= kReferenceMargin * selfError)) return;
+  std::cerr << "warning: " << reference.file << ": the run " << run << " is "
+            << formatNumber(100 * error) << " % from the reference, within "
+            << formatNumber(kReferenceMargin) << "x of the reference's self-error ("
+            << formatNumber(100 * selfError)
+            << " %): the reference is too coarse to judge it; make a finer one\n";
 }
 
 }  // namespace strad

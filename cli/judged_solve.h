@@ -36,6 +36,14 @@ struct JudgedSolution {
   double evaluationSeconds = 0;
 };
 
+// A reference judges runs whose error is more than this many times its self-error.
+inline constexpr double kReferenceMargin = 2;
+
+// Warns on stderr, naming the reference file and `run`, when `error` (a run's max_rel_rms
+// against the reference) is within kReferenceMargin of the reference's self-error.
+void warnIfReferenceTooCoarse(double error, const LoadedReference& reference,
+                              const std::string& run);
+
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference);
 
 }  // namespace strad

@@ -78,7 +78,9 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
   if (spacing.number() != r.gridSpacing)
     spacing.fail("is " + spacing.value().dump() + " but " + reference.file + "'s grid is " +
                  formatNumber(r.gridSpacing) + " m: errors on another evaluation grid");
-  return {readSolution(c), readAccuracy(accuracy, r.samples.frames.size())};
+  SweepRun run{readSolution(c), readAccuracy(accuracy, r.samples.frames.size())};
+  warnIfReferenceTooCoarse(run.accuracy.error.max, reference, path);
+  return run;
 }
 
 // Each run once: collecting a run twice, or two runs of the same mode and settings (all but

@@ -8,6 +8,7 @@
 #include "solver/analysis/evaluation_grid.h"
 #include "solver/report/reference_report.h"
 #include "solver/report/sweep_report.h"
+#include "solver/util/format.h"
 #include "tests/cli_checks.h"
 
 namespace fs = std::filesystem;
@@ -99,19 +100,35 @@ TEST_CASE("a sweep at the reference's own settings has no error; assembled runs 
       "reference '" + kBlocker + "' --stride 1" + settings + " --report " + quoted(reference), dir);
 
   const fs::path own = dir / "own.json";
-  requireSuccess("sweep '" + kBlocker + "' --reference " + quoted(reference) + " --modes static" +
-                     settings + " --report " + quoted(own),
-                 dir);
+  const test::Run ownRun =
+      requireSuccess("sweep '" + kBlocker + "' --reference " + quoted(reference) +
+                         " --modes static" + settings + " --report " + quoted(own),
+                     dir);
   const json run = readJson(own)["runs"][0];
   CHECK(run["error"]["max_rel_rms"] == 0.0);
+  // An error of 0 is within 2x of any self-error: the reference cannot judge that run.
+  CHECK(ownRun.err.find("too coarse to judge it") != std::string::npos);
   CHECK(run["smooth_error"]["max_rel_rms"] == 0.0);
   CHECK(run["flicker"] == 0.0);
 
   // Two eps in each mode, solved by the sweep and by separate `solve --reference` runs.
   const fs::path swept = dir / "swept.json";
-  requireSuccess("sweep '" + kBlocker + "' --reference " + quoted(reference) +
-                     " --eps 0.02,0.01 --min-area 0.02 --threads 1 --report " + quoted(swept),
-                 dir);
+  const test::Run sweptRun =
+      requireSuccess("sweep '" + kBlocker + "' --reference " + quoted(reference) +
+                         " --eps 0.02,0.01 --min-area 0.02 --threads 1 --report " + quoted(swept),
+                     dir);
+  // Each run is warned of exactly when its error is within 2x of the reference's self-error.
+  const double selfError = readJson(reference)["self_error"]["error"]["max_rel_rms"].get<double>();
+  int judged = 0;
+  for (const json& r : readJson(swept)["runs"]) {
+    const std::string label = r["mode"].get<std::string>() + " at eps " +
+                              formatNumber(r["settings"]["eps"].get<double>()) + ",";
+    INFO(label << " error " << r["error"]["max_rel_rms"] << " self-error " << selfError);
+    const bool warned = sweptRun.err.find("the run " + label) != std::string::npos;
+    CHECK(warned == (r["error"]["max_rel_rms"].get<double>() <= 2 * selfError));
+    ++judged;
+  }
+  CHECK(judged == 4);
   std::string collect;
   for (const char* mode : {"static", "spacetime"})
     for (const char* eps : {"0.02", "0.01"}) {
