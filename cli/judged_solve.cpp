@@ -5,6 +5,7 @@
 #include "baseline/solve.h"
 #include "cli/progress_bar.h"
 #include "solver/report/resource_usage.h"
+#include "solver/util/format.h"
 
 namespace strad {
 

@@ -120,7 +120,8 @@ TEST_CASE("a sweep at the reference's own settings has no error; assembled runs 
   // Each run is warned of exactly when its error is within 2x of the reference's self-error.
   const double selfError = readJson(reference)["self_error"]["error"]["max_rel_rms"].get<double>();
   int judged = 0;
-  for (const json& r : readJson(swept)["runs"]) {
+  const json sweptReport = readJson(swept);
+  for (const json& r : sweptReport["runs"]) {
     const std::string label = r["mode"].get<std::string>() + " at eps " +
                               formatNumber(r["settings"]["eps"].get<double>()) + ",";
     INFO(label << " error " << r["error"]["max_rel_rms"] << " self-error " << selfError);

@@ -1,6 +1,7 @@
 // The scene fuzzer's entry point (libFuzzer's LLVMFuzzerTestOneInput): any input must load as a
 // scene or be refused as bad input, and a scene that loads must solve in both modes and write
-// its report, or stop at a resource limit (SPEC section 4). Anything else, an other exception, a
+// its report, or stop at a resource limit (SPEC section 4); a scene with a camera is rendered
+// at frame 0, as `strad render` would. Anything else, an other exception, a
 // sanitizer report or an abort, is a crash. scripts/fuzz.sh runs it under ASan and UBSan;
 // strad_fuzz_replay runs its seeds in every build.
 //
@@ -16,6 +17,8 @@
 
 #include "baseline/frame_by_frame.h"
 #include "baseline/space_time.h"
+#include "solver/render/pinhole_camera.h"
+#include "solver/render/renderer.h"
 #include "solver/report/report.h"
 #include "solver/scene/scene_loader.h"
 #include "solver/util/error.h"
@@ -56,7 +59,19 @@ void solveAndReport(const Scene& scene, const test::TempDir& dir) {
   const ThreadLimit threads(settings.threads);
   const SolveSetup setup(scene, settings);
   const ReportContext context{"fuzz.json", RunInfo{}};
-  writeReport(makeSolveReport(solveFrameByFrame(setup), scene, context),
+  // A small image, sharp and smooth: what the camera's rays meet is what is fuzzed.
+  const RenderSettings render{16, 12, false};
+  const auto renderFrame0 = [&](const HierarchicalSolver& solver, FrameWindow window) {
+    if (!scene.camera || window.begin != 0) return;
+    try {
+      PinholeCamera(*scene.camera, render.width, render.height);
+    } catch (const std::invalid_argument&) {
+      return;  // strad render refuses such a camera as bad input
+    }
+    renderRadiosity(solver.hierarchy(), *scene.camera, 0, render);
+    renderRadiosity(solver.hierarchy(), *scene.camera, 0, RenderSettings{16, 12, true});
+  };
+  writeReport(makeSolveReport(solveFrameByFrame(setup, {}, renderFrame0), scene, context),
               (dir / "static.json").string());
   writeReport(makeSolveReport(solveSpaceTime(setup), scene, context),
               (dir / "spacetime.json").string());
