@@ -7,6 +7,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 bash scripts/install_packages.sh cmake g++ make libembree-dev libglm-dev nlohmann-json3-dev \
   libtinyobjloader-dev catch2 libtbb-dev libbenchmark-dev libpng-dev
+# script(1), which gives tests/cli_test.cpp's progress test a terminal.
+bash scripts/install_packages.sh bsdutils
 # The workflow's (workflow/Snakefile) and scripts/paper_report's, without the many packages
 # they only recommend.
 bash scripts/install_packages.sh --no-install-recommends snakemake python3-matplotlib

@@ -86,16 +86,27 @@ void checkAnalyticCase(const std::string& sceneName) {
       settings.oracle = oracle;
       const SolveSetup setup(scene, settings);
       const Solution solution = solve(setup, mode);
-      for (const ObjectRadiosity& o : solution.objects) {
-        if (std::find(c->objects.begin(), c->objects.end(), o.name) == c->objects.end()) continue;
+      INFO(mode << ", " << oracle);
+      REQUIRE(solution.frames == scene.animation.frames);
+      // Every listed object is found, and checked at every frame the case holds.
+      int heldFrames = 0, checked = 0;
+      for (int k = 0; k < solution.frames; ++k) heldFrames += c->holds(k);
+      for (const std::string& name : c->objects) {
+        const auto o = std::find_if(solution.objects.begin(), solution.objects.end(),
+                                    [&](const ObjectRadiosity& r) { return r.name == name; });
+        INFO("object " << name);
+        REQUIRE(o != solution.objects.end());
+        REQUIRE(o->perFrame.size() == size_t(solution.frames));
         for (int k = 0; k < solution.frames; ++k) {
           if (!c->holds(k)) continue;
-          INFO(mode << ", " << oracle << ": " << o.name << " at frame " << k << ", tolerance "
-                    << tolerance);
+          INFO("frame " << k << ", tolerance " << tolerance);
           for (int channel = 0; channel < 3; ++channel)
-            CHECK(o.perFrame[k][channel] == Approx(c->exact).epsilon(tolerance));
+            CHECK(o->perFrame[k][channel] == Approx(c->exact).epsilon(tolerance));
+          ++checked;
         }
       }
+      CHECK(heldFrames > 0);
+      CHECK(checked == int(c->objects.size()) * heldFrames);
     }
 }
 

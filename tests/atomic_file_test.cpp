@@ -63,7 +63,7 @@ TEST_CASE("a FIFO is written straight through to its reader and stays a FIFO", "
 }
 
 TEST_CASE("/dev/null is written through, never replaced", "[output]") {
-  if (::access("/dev/null", W_OK) != 0) return;
+  if (::access("/dev/null", W_OK) != 0) FAIL("/dev/null is not writable here: the test needs it");
   writeFileAtomically("/dev/null", "report\n");
   CHECK(fs::is_character_file("/dev/null"));
   CHECK_NOTHROW(checkWritable("/dev/null"));

@@ -312,8 +312,10 @@ TEST_CASE("a solve stopped at the iteration cap says so in its report and on std
 }
 
 TEST_CASE("progress shows frames, passes and iterations on a terminal", "[cli]") {
-  // script(1) gives strad a terminal for stderr.
-  if (std::system("command -v script >/dev/null 2>&1") != 0) return;
+  // script(1) gives strad a terminal for stderr (Debian's bsdutils, which scripts/setup.sh
+  // installs).
+  if (std::system("command -v script >/dev/null 2>&1") != 0)
+    FAIL("script(1) is missing: install bsdutils (scripts/setup.sh does)");
   TempDir dir;
   const std::string command = "script -qec \"'" + std::string(STRAD_BINARY) + "' solve '" +
                               kParallelSquares + "' --mode static --report /dev/null\" '" +

@@ -324,6 +324,7 @@ TEST_CASE("point form factors agree with libm's atan2 over many directions", "[f
     }
     return sum / (2 * 3.14159265358979323846);
   };
+  int compared = 0;
   for (int i = 0; i < 2000; ++i) {
     const double a = 0.37 * i, b = 0.11 * i;
     const strad::Vec3 p(0.5 + 2 * std::cos(a), 0.5 + 2 * std::sin(a), 0.05 + 0.001 * i);
@@ -334,5 +335,7 @@ TEST_CASE("point form factors agree with libm's atan2 over many directions", "[f
     if (!allAbove) continue;
     CHECK(strad::pointToPolygonFormFactor(p, n, square) ==
           Approx(reference(p, n)).epsilon(1e-8).margin(1e-11));
+    ++compared;
   }
+  CHECK(compared == 1540);  // of the 2000: the skipped ones do not hide a broken loop
 }

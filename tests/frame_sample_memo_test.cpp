@@ -16,10 +16,14 @@ TEST_CASE("frame sample memo: a round finds what the round before kept, and only
   memo.begin();
   memo.add(kept, {0.25, 0.125, 0.5});
   memo.keep();
+  const uint64_t oneEntry = memo.bytes();  // what the memo holds: entries, not capacities
+  CHECK(oneEntry >= sizeof(FrameSampleKey) + sizeof(FrameSample));
   memo.begin();  // an estimate whose link will not be split: not kept
   memo.add(forgotten, {1, 1, 1});
+  CHECK(memo.bytes() == oneEntry);
   CHECK(memo.find(kept) == nullptr);  // not before the round ends
   memo.nextRound();
+  CHECK(memo.bytes() == oneEntry);
   const FrameSample* found = memo.find(kept);
   REQUIRE(found != nullptr);
   CHECK(found->formFactor == 0.25);
@@ -29,6 +33,10 @@ TEST_CASE("frame sample memo: a round finds what the round before kept, and only
   CHECK(memo.find(FrameSampleKey{2, 1, 3}) == nullptr);  // the reverse link is another
   memo.nextRound();
   CHECK(memo.find(kept) == nullptr);
+  CHECK(memo.bytes() == 0);
+  memo.begin();
+  memo.add(kept, {0.25, 0.125, 0.5});
+  memo.keep();
   memo.clear();
   CHECK(memo.bytes() == 0);
 }

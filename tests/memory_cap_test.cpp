@@ -4,6 +4,7 @@
 #include "solver/util/memory_cap.h"
 
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -19,12 +20,12 @@ using namespace strad;
 namespace fs = std::filesystem;
 
 TEST_CASE("the resident set grows by what the process touches", "[memory]") {
-  const uint64_t before = residentSetBytes();
+  const int64_t before = int64_t(residentSetBytes());
   REQUIRE(before > 0);
-  constexpr size_t kBytes = 64 << 20;
+  constexpr int64_t kBytes = 64 << 20;
   std::unique_ptr<char[]> block(new char[kBytes]);
   std::memset(block.get(), 1, kBytes);
-  CHECK(residentSetBytes() >= before + kBytes - (1 << 20));
+  CHECK(int64_t(residentSetBytes()) - before >= kBytes - (1 << 20));
   CHECK(block[kBytes - 1] == 1);
   CHECK(defaultMemoryCap() == physicalMemoryBytes() / 5 * 4);
   CHECK(physicalMemoryBytes() > residentSetBytes());
@@ -72,12 +73,13 @@ TEST_CASE("the visibility estimate bounds what the per-frame layout takes", "[me
   for (int i = 0; i < 20; ++i) builder.square(m, Vec3(5, 5, 1 + 0.1 * i), 2, 0.5);
   const Scene scene = builder.build();
   const Placement placement(scene);
-  const uint64_t before = residentSetBytes();
+  const int64_t before = int64_t(residentSetBytes());
   const Visibility visibility(placement);
-  const uint64_t used = residentSetBytes() - before;
+  // Signed: a resident set that shrank meanwhile is a negative growth, not a wrapped one.
+  const int64_t used = int64_t(residentSetBytes()) - before;
   INFO("measured " << used << ", estimated " << Visibility::estimatedBytes(scene));
   CHECK(used > 3000 * 4096);  // one scene a frame: the estimate is not of nothing
-  CHECK(Visibility::estimatedBytes(scene) >= used);
+  CHECK(int64_t(Visibility::estimatedBytes(scene)) >= used);
 }
 
 TEST_CASE("a solve that outgrows --max-memory exits 3 with no report", "[memory][cli]") {

@@ -53,8 +53,8 @@ void FrameSampleMemo::clear() {
 }
 
 uint64_t FrameSampleMemo::bytes() const {
-  uint64_t entries = previous_.capacity();
-  for (const PerThread& t : threads_) entries += t.estimate.capacity() + t.kept.capacity();
+  uint64_t entries = previous_.size();
+  for (const PerThread& t : threads_) entries += t.kept.size();
   return entries * sizeof(Entry);
 }
 

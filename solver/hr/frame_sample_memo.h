@@ -47,6 +47,9 @@ class FrameSampleMemo {
   // Ends a round: what it kept is what find() sees in the next, and the rest is dropped.
   void nextRound();
   void clear();
+  // The entries held, the round before's and those kept in this one, times sizeof(Entry): the
+  // same for any number of threads. It leaves out what depends on which worker ran which
+  // estimate: the vectors' spare capacity and each worker's buffer of its last estimate.
   uint64_t bytes() const;
 
  private:
