@@ -3,6 +3,8 @@
 
 #include "solver/util/memory_cap.h"
 
+#include <malloc.h>
+
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
@@ -73,6 +75,9 @@ TEST_CASE("the visibility estimate bounds what the per-frame layout takes", "[me
   for (int i = 0; i < 20; ++i) builder.square(m, Vec3(5, 5, 1 + 0.1 * i), 2, 0.5);
   const Scene scene = builder.build();
   const Placement placement(scene);
+  // The heap's free pages go back first: what the structures took from pages that earlier
+  // tests left resident would not show in the resident set.
+  ::malloc_trim(0);
   const int64_t before = int64_t(residentSetBytes());
   const Visibility visibility(placement);
   // Signed: a resident set that shrank meanwhile is a negative growth, not a wrapped one.
