@@ -4,8 +4,9 @@
 // geometry, and shadow rays are seeded by the space keys alone, so an estimate at a frame the
 // parent sampled is the same number. Those are looked up instead of computed again, and kept
 // again for the link's own time children. On LIGHT (`bf`, eps 0.0005) that halves the form
-// factors (11.0M to 5.5M) and the shadow rays (186M to 97M), for a memo of at most 48 MB beside
-// a hierarchy of 45 MB (docs/oracles.md, "Frame samples reused between rounds").
+// factors (11.0M to 5.5M) and the shadow rays (186M to 97M), for a memo of at most 48 MB of
+// vector capacity beside a hierarchy of 45 MB when it was measured
+// (docs/measurements/2026-12-17-frame-sample-memo.md); bytes() now counts the entries held.
 //
 // A hit returns what the estimate would compute, so the solution is the same with the memo
 // or without it, with any number of threads.
