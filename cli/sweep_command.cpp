@@ -78,9 +78,7 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
   if (spacing.number() != r.gridSpacing)
     spacing.fail("is " + spacing.value().dump() + " but " + reference.file + "'s grid is " +
                  formatNumber(r.gridSpacing) + " m: errors on another evaluation grid");
-  SweepRun run{readSolution(c), readAccuracy(accuracy, r.samples.frames.size())};
-  warnIfReferenceTooCoarse(run.accuracy.error.max, reference, path);
-  return run;
+  return {readSolution(c), readAccuracy(accuracy, r.samples.frames.size())};
 }
 
 // Each run once: collecting a run twice, or two runs of the same mode and settings (all but
@@ -97,6 +95,9 @@ std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const S
                                                 "'s run: a sweep holds each run once");
     runs.push_back(std::move(run));
   }
+  // Once every run is known to be collected: a refusal is then the only line on stderr.
+  for (size_t i = 0; i < runs.size(); ++i)
+    warnIfReferenceTooCoarse(runs[i].accuracy.error.max, reference, paths[i]);
   return runs;
 }
 

@@ -8,7 +8,9 @@ target_compile_definitions(strad_tests PRIVATE STRAD_BINARY="$<TARGET_FILE:strad
                            STRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strad_tests strad)
 strad_layer_folder(strad_tests ${CMAKE_CURRENT_SOURCE_DIR})
-catch_discover_tests(strad_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# -w NoTests: a test whose name ctest passes on mangled (a ";" splits it) fails instead of
+# passing with nothing run.
+catch_discover_tests(strad_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} EXTRA_ARGS -w NoTests)
 
 add_subdirectory(fuzz)
 # The Snakemake workflow, in temporary directories (tests/workflow_test.sh).

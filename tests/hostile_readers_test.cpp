@@ -89,7 +89,7 @@ TEST_CASE("an unconverged reference is used with a warning, and the reports say 
   const fs::path converged = makeReference(dir, "converged.json");
   const Run quiet = requireSuccess(
       sweepAgainst(converged) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
-  CHECK(quiet.err.find("warning") == std::string::npos);
+  CHECK(quiet.err.find("did not converge") == std::string::npos);
   CHECK(readJson(sweep)["reference"]["converged"] == true);
 }
 

@@ -91,8 +91,9 @@ TEST_CASE("on parallel squares a reference is closer to the exact radiosity than
   CHECK(reference["self_error"]["error"]["max_rel_rms"].get<double>() > 0);
 }
 
-TEST_CASE("a sweep at the reference's own settings has no error; assembled runs equal solved ones",
-          "[reference]") {
+TEST_CASE(
+    "a sweep at the reference's own settings has no error, and assembled runs equal solved ones",
+    "[reference]") {
   TempDir dir;
   const fs::path reference = dir / "reference.json";
   const std::string settings = " --eps 0.004 --min-area 0.02";

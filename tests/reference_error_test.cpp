@@ -77,7 +77,7 @@ TEST_CASE("a constant relative offset x gives the error x at every frame, and no
   }
 }
 
-TEST_CASE("a steady bias gives zero flicker; x (1 +- x) alternating gives 2x",
+TEST_CASE("a steady bias gives zero flicker, and x (1 +- x) alternating gives 2x",
           "[reference-error]") {
   const HandMade h;
   const GridFrames reference = h.reference(6);
