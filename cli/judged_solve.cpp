@@ -5,6 +5,7 @@
 #include "baseline/solve.h"
 #include "cli/progress_bar.h"
 #include "solver/report/resource_usage.h"
+#include "solver/report/sweep_report.h"
 #include "solver/util/format.h"
 
 namespace strad {
@@ -57,10 +58,7 @@ JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedRefer
   judged.accuracy =
       errorAgainstReference(reference.grid, reference.reference.samples, sampler.finish());
   judged.evaluationSeconds = sampler.seconds();
-  const SolverSettings& s = judged.solution.settings;
-  warnIfReferenceTooCoarse(judged.accuracy.error.max, reference,
-                           std::string(modeName(mode)) + " at eps " + formatNumber(*s.eps) +
-                               ", min area " + formatNumber(s.minArea) + ", " + s.oracle);
+  warnIfReferenceTooCoarse(judged.accuracy.error.max, reference, runLabel(judged.solution));
   return judged;
 }
 

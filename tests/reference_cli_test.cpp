@@ -123,8 +123,8 @@ TEST_CASE(
   int judged = 0;
   const json sweptReport = readJson(swept);
   for (const json& r : sweptReport["runs"]) {
-    const std::string label = r["mode"].get<std::string>() + " at eps " +
-                              formatNumber(r["settings"]["eps"].get<double>()) + ",";
+    const std::string label = r["mode"].get<std::string>() + " eps " +
+                              formatNumber(r["settings"]["eps"].get<double>()) + " area ";
     INFO(label << " error " << r["error"]["max_rel_rms"] << " self-error " << selfError);
     const bool warned = sweptRun.err.find("the run " + label) != std::string::npos;
     CHECK(warned == (r["error"]["max_rel_rms"].get<double>() <= 2 * selfError));

@@ -9,12 +9,6 @@ namespace strad {
 
 namespace {
 
-std::string runLabel(const SweepRun& run) {
-  const SolverSettings& s = run.solution.settings;
-  return std::string(modeName(run.solution.mode)) + " eps " + formatNumber(s.eps.value()) +
-         " area " + formatNumber(s.minArea) + " " + s.oracle;
-}
-
 std::string levelLabel(const SweepLevel& level) {
   return level.level == "static default" ? std::string("speedup at static default")
                                          : "speedup at " + formatNumber(level.speedup.error);
@@ -29,20 +23,21 @@ size_t compareRuns(const SweepReport& base, const SweepReport& current,
   for (const SweepRun& run : base.runs) {
     const auto found = currentRuns.find(runKey(run.solution));
     if (found == currentRuns.end()) {
-      comparison.notes.push_back("NEW has no run " + runLabel(run));
+      comparison.notes.push_back("NEW has no run " + runLabel(run.solution));
       continue;
     }
     const SweepRun& now = *found->second;
     ++matched;
     const double b = run.accuracy.error.max, c = now.accuracy.error.max;
     comparison.rows.push_back(
-        {runLabel(run) + ": error.max_rel_rms", b, c,
+        {runLabel(run.solution) + ": error.max_rel_rms", b, c,
          "<= " + formatNumber(limits.maxRunErrorGrowth) + "x",
          c > b * limits.maxRunErrorGrowth && c - b > ComparisonLimits::kErrorFloor});
-    comparison.rows.push_back({runLabel(run) + ": timing.total_s", run.solution.timing.total_s,
-                               now.solution.timing.total_s, "", false});
-    comparison.rows.push_back(
-        {runLabel(run) + ": flicker", run.accuracy.flicker, now.accuracy.flicker, "", false});
+    comparison.rows.push_back({runLabel(run.solution) + ": timing.total_s",
+                               run.solution.timing.total_s, now.solution.timing.total_s, "",
+                               false});
+    comparison.rows.push_back({runLabel(run.solution) + ": flicker", run.accuracy.flicker,
+                               now.accuracy.flicker, "", false});
   }
   return matched;
 }

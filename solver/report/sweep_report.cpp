@@ -5,6 +5,7 @@
 
 #include "solver/report/schema.h"
 #include "solver/scene/placement.h"
+#include "solver/util/format.h"
 
 namespace strad {
 
@@ -140,6 +141,12 @@ std::string resultSettingsKey(const SolverSettings& settings) {
 
 std::string runKey(const Solution& solution) {
   return std::string(modeName(solution.mode)) + " " + resultSettingsKey(solution.settings);
+}
+
+std::string runLabel(const Solution& solution) {
+  const SolverSettings& s = solution.settings;
+  return std::string(modeName(solution.mode)) + " eps " + formatNumber(s.eps.value()) + " area " +
+         formatNumber(s.minArea) + " " + s.oracle;
 }
 
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
