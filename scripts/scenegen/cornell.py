@@ -103,7 +103,7 @@ def make_cornell_moving():
         "to the right one over 2 s (30 frames, frame k at t = k/15 s), 0.1 m under the ceiling "
         "and turning about the vertical: it passes under the light at t = 1 s, so its shadow "
         "sweeps the floor and the blocks and the light is partly hidden for a few frames. For "
-        "comparing oracles on a moving shadow in a closed room (issue 8); no exact answer.")
+        "comparing oracles on a moving shadow in a closed room; no exact answer.")
     y, z = 0.40, 0.28
     motion = {"keyframes": [keyframe(0.0, (0.08, y, z), 0.0),
                             keyframe(2.0, (0.48, y, z), 90.0)]}
