@@ -1,0 +1,55 @@
+#include "solver/hr/time_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strad {
+
+FitFrames FitFrames::allBut(int begin, int end, const std::vector<int>& excluded) {
+  FitFrames f;
+  size_t next = 0;
+  bool any = false;
+  for (int k = begin; k < end; ++k) {
+    if (next < excluded.size() && excluded[next] == k) {
+      ++next;
+      continue;
+    }
+    f.weight += 1, f.sumK += k, f.sumKK += double(k) * k;
+    if (!any) f.first = k;
+    f.last = k;
+    any = true;
+  }
+  return f;
+}
+
+TimeFit::Line TimeFit::fit(double centre) const {
+  double w = 0, sk = 0, sv = 0;
+  for (const Entry& e : entries_) {
+    w += e.frames.weight;
+    sk += e.frames.sumK;
+    sv += e.frames.weight * e.value;
+  }
+  if (!(w > 0)) return {};
+  const double kbar = sk / w, vbar = sv / w;
+  // Centred sums: sum w (k - kbar)^2 and sum w (k - kbar)(v - vbar), each entry's value being
+  // the same at all its frames.
+  double sxx = 0, sxy = 0;
+  for (const Entry& e : entries_) {
+    const FitFrames& f = e.frames;
+    sxx += f.sumKK - 2 * kbar * f.sumK + kbar * kbar * f.weight;
+    sxy += (e.value - vbar) * (f.sumK - kbar * f.weight);
+  }
+  // Rounding leaves sxx a little off 0 when every frame is the same one.
+  const double slope = sxx > 1e-9 * w ? sxy / sxx : 0.0;
+  return {vbar + slope * (centre - kbar), slope};
+}
+
+double TimeFit::largestResidual(const Line& line, double centre) const {
+  double largest = 0;
+  for (const Entry& e : entries_)
+    for (int k : {e.frames.first, e.frames.last})
+      largest = std::max(largest, std::abs(e.value - line.atCentre - line.slope * (k - centre)));
+  return largest;
+}
+
+}  // namespace strad
