@@ -83,6 +83,15 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
         settings->oracle = parseChoice("--oracle", v, knownOracleNames());
         settings->given->insert("oracle");
       });
+  commandLine.addOption(
+      "--time-basis", "NAME",
+      "how a space-time element's radiosity may change over its frames: constant, or linear (a "
+      "mean and a slope; docs/formulation.md, section 8) (default " +
+          std::string(timeBasisName(settings->timeBasis)) + ")",
+      [settings](const std::string& v) {
+        settings->timeBasis = *timeBasisNamed(parseChoice("--time-basis", v, timeBasisNames()));
+        settings->given->insert("time_basis");
+      });
 }
 
 void addConvergenceOptions(CommandLine& commandLine, SolverSettings* settings) {

@@ -94,6 +94,7 @@ TEST_CASE("bad usage exits 2 with one error line naming the flag", "[cli]") {
       {"solve " + scene + " --mode static --threads 1.5", "--threads"},
       {"solve " + scene + " --mode static --oracle nonsense", "--oracle"},
       {"solve " + scene + " --mode sideways", "--mode"},
+      {"solve " + scene + " --mode spacetime --time-basis quadratic", "--time-basis"},
       {"solve " + scene, "--mode"},
       {"solve --mode static", "SCENE"},
       {"solve " + scene + " " + scene + " --mode static", scene.substr(1, scene.size() - 2)},
@@ -110,6 +111,9 @@ TEST_CASE("bad usage exits 2 with one error line naming the flag", "[cli]") {
     CHECK(run.err.rfind("error: " + where + ": ", 0) == 0);
     CHECK(run.out.empty());
   }
+  // A choice's error lists the known values.
+  const Run basis = runStrad("solve " + scene + " --mode spacetime --time-basis quadratic", dir);
+  CHECK(basis.err.find("known: constant, linear") != std::string::npos);
 }
 
 TEST_CASE("out-of-range flags say the range, and tiny and huge numbers are called what they are",

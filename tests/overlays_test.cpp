@@ -70,7 +70,8 @@ TEST_CASE("an overlay's light lands on the partition whole, and it reads their m
   cover.rebuild(h);
   std::vector<glm::dvec3> gathered(h.size(), glm::dvec3(0.0));
   gathered[first + 2] = glm::dvec3(1.0, 2.0, 3.0);
-  cover.scatter(gathered);
+  std::vector<glm::dvec3> noSlopes;
+  cover.scatter(h, gathered, noSlopes);
   // Each covered element, at quadrant 2 of a time leaf, gets the overlay's light per unit area.
   const uint32_t leaves[3] = {h[s.early].firstChild, h[s.early].firstChild + 1, s.late};
   for (uint32_t leaf : leaves) {

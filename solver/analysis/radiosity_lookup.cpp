@@ -78,7 +78,7 @@ LeafAt RadiosityLookup::leafAt(uint32_t face, const Vec2& uv, int frame) const {
 }
 
 Rgb RadiosityLookup::radiosity(uint32_t face, const Vec2& uv, int frame) const {
-  return (*hierarchy_)[leafAt(face, uv, frame).element].radiosity;
+  return hierarchy_->radiosityAt(leafAt(face, uv, frame).element, frame);
 }
 
 Rgb RadiosityLookup::cornerRadiosity(uint32_t face, const Vec2& corner, int frame) const {
@@ -99,7 +99,7 @@ Rgb RadiosityLookup::cornerRadiosity(uint32_t face, const Vec2& corner, int fram
     if (std::find(seen, seen + seenCount, leaf.element) != seen + seenCount) continue;
     seen[seenCount++] = leaf.element;
     const double area = h.areaOf(face, leaf.domain);
-    sum += area * glm::dvec3(h[leaf.element].radiosity);
+    sum += area * glm::dvec3(h.radiosityAt(leaf.element, frame));
     weight += area;
   }
   if (weight > 0) return Rgb(sum / weight);

@@ -25,7 +25,8 @@ class RadiosityLookup {
   // does not exist.
   LeafAt leafAt(uint32_t face, const Vec2& uv, int frame) const;
 
-  // The leaf's radiosity: constant over each element, as the solution defines it.
+  // The leaf's radiosity at the frame: constant over each element's surface, as the solution
+  // defines it (and over its frames under the constant time basis).
   Rgb radiosity(uint32_t face, const Vec2& uv, int frame) const;
 
   // Interpolated across the face: each corner of the leaf holding `uv` takes the area-weighted

@@ -64,7 +64,8 @@ BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings,
       options_(std::move(options)),
       rays_(std::clamp(settings.raysPerLink, 1, kSobolPoints)),
       quadratureOrder_(settings.quadratureOrder),
-      timeSamples_(std::max(2, settings.timeSamples)) {}
+      timeSamples_(std::max(2, settings.timeSamples)),
+      linearTime_(settings.timeBasis == TimeBasis::Linear) {}
 
 double BfOracle::visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                                  int frame, OracleWork& work) const {
@@ -160,15 +161,31 @@ FrameSample BfOracle::estimateAtFrame(const Pair& pair, const Polygon& receiver,
   return {unoccluded * v, spread * v + visibilityError, unoccluded};
 }
 
-// The middles of `count` equal strata of [0, n), each standing for n / count indices (the
-// midpoint rule); all of them when n <= count.
+// `count` of the indices [0, n), each with the number of indices it stands for (all of them,
+// each for itself, when n <= count). Without ends: the middles of `count` equal strata (the
+// midpoint rule), for a mean. With ends: evenly from the first index to the last, each standing
+// for the indices nearest to it, for a line, which is read at the end frames and is then
+// checked there.
 template <typename Visit>
-void evenlySpaced(int n, int count, Visit&& visit) {
+void evenlySpaced(int n, int count, bool withEnds, Visit&& visit) {
   if (n <= count) {
-    for (int i = 0; i < n; ++i) visit(i);
+    for (int i = 0; i < n; ++i) visit(i, 1.0);
     return;
   }
-  for (int j = 0; j < count; ++j) visit(int((int64_t(2 * j + 1) * n) / (2 * count)));
+  if (!withEnds) {
+    for (int j = 0; j < count; ++j)
+      visit(int((int64_t(2 * j + 1) * n) / (2 * count)), double(n) / count);
+    return;
+  }
+  const auto at = [&](int j) {
+    return int((int64_t(j) * (n - 1) * 2 + (count - 1)) / (2 * (count - 1)));
+  };
+  int from = 0;
+  for (int j = 0; j < count; ++j) {
+    const int to = j + 1 < count ? (at(j) + at(j + 1)) / 2 + 1 : n;
+    visit(at(j), double(to - from));
+    from = to;
+  }
 }
 
 template <typename Visit>
@@ -183,20 +200,20 @@ void BfOracle::forEachTimeSample(const Pair& pair, int begin, int end, Visit&& v
                                         begin, end, crossing);
     const int crossed = int(crossing.size());
     if (crossed == 0) {
-      visit(begin, all);
+      visit(begin, FitFrames::allBut(begin, end, crossing));
       return;
     }
     if (options_.sampling == TimeSampling::MotionVolumes) {
-      const int taken = std::min(crossed, timeSamples_);
-      evenlySpaced(crossed, timeSamples_,
-                   [&](int i) { visit(crossing[i], double(crossed) / taken); });
+      evenlySpaced(crossed, timeSamples_, linearTime_, [&](int i, double weight) {
+        visit(crossing[i], FitFrames::at(crossing[i], weight));
+      });
       // The first frame nothing crosses stands for all such frames.
       for (int k = begin, i = 0; k < end && crossed < all; ++k) {
         if (i < crossed && crossing[i] == k) {
           ++i;
           continue;
         }
-        visit(k, all - crossed);
+        visit(k, FitFrames::allBut(begin, end, crossing));
         break;
       }
       return;
@@ -205,8 +222,8 @@ void BfOracle::forEachTimeSample(const Pair& pair, int begin, int end, Visit&& v
   // A moving pair's kernel changes along the whole range: one sample per kMovingFramesPerSample
   // frames at the least keeps the average over a long life accurate.
   const int count = std::max(timeSamples_, all / kMovingFramesPerSample);
-  const int taken = std::min(all, count);
-  evenlySpaced(all, count, [&](int i) { visit(begin + i, double(all) / taken); });
+  evenlySpaced(all, count, linearTime_,
+               [&](int i, double weight) { visit(begin + i, FitFrames::at(begin + i, weight)); });
 }
 
 bool BfOracle::visibilityMayChange(const Pair& pair, int begin, int end) const {
@@ -227,16 +244,17 @@ bool BfOracle::visibilityMayChange(const Pair& pair, int begin, int end) const {
 }
 
 template <typename Visit>
-void BfOracle::forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const {
+FitFrames BfOracle::forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const {
   thread_local std::vector<int> facing;
   facing.clear();
   for (int k = begin; k < end; ++k)
     if (faceEachOther(pair.receiverAt(k), pair.senderAt(k))) facing.push_back(k);
   const int n = int(facing.size());
-  if (n == 0) return;
   const int count = std::max(timeSamples_, n / kMovingFramesPerSample);
-  const int taken = std::min(n, count);
-  evenlySpaced(n, count, [&](int i) { visit(facing[i], double(n) / taken); });
+  if (n > 0)
+    evenlySpaced(n, count, linearTime_,
+                 [&](int i, double weight) { visit(facing[i], FitFrames::at(facing[i], weight)); });
+  return FitFrames::allBut(begin, end, facing);
 }
 
 bool BfOracle::mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const {
@@ -254,37 +272,52 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   const Element& r = hierarchy[receiver];
   const Element& s = hierarchy[sender];
   const Pair pair(hierarchy, receiver, sender);
-  const int begin = std::max(r.frameBegin, s.frameBegin), end = std::min(r.frameEnd, s.frameEnd);
+  const FrameSpan shared = overlapOf(r.frames(), s.frames());
+  const int begin = shared.begin, end = shared.end;
   LinkEstimate total;
   double lo = 1, hi = 0, sum = 0, unoccluded = 0;
   int samples = 0;
   StaticPolygons fixed;
-  const auto sample = [&](int k, double weight) {
+  thread_local TimeFit fit;
+  fit.clear();
+  const auto sample = [&](int k, const FitFrames& frames) {
     const FrameSample e = sampleAt(pair, k, fixed, work);
-    sum += weight * e.formFactor;
+    sum += frames.weight * e.formFactor;
     total.spaceError = std::max(total.spaceError, e.spaceError);
     lo = std::min(lo, e.formFactor);
     hi = std::max(hi, e.formFactor);
     unoccluded = std::max(unoccluded, e.unoccluded);
     ++samples;
+    fit.add(e.formFactor, frames);
   };
   const int overlap = end - begin;
   // One shared frame (the frame-by-frame baseline's every link) needs no sampling in time.
   if (overlap == 1) {
-    sample(begin, 1.0);
+    sample(begin, FitFrames::at(begin, 1.0));
   } else {
     forEachTimeSample(pair, begin, end, sample);
     // A moving pair's samples may all fall where it faces away while it faces itself at other
     // frames: then its light is there, and the samples go where the pair faces.
     if (!pair.bothStatic && hi <= 0 && samples < overlap) {
       lo = 1, hi = 0, sum = 0, samples = 0;
-      forEachFacingFrame(pair, begin, end, sample);
+      fit.clear();
+      const FitFrames away = forEachFacingFrame(pair, begin, end, sample);
+      fit.add(0.0, away);
       if (samples > 0 && samples < overlap) lo = 0;  // the pair faces away at some frame
     }
   }
   // F_rs = (1 / n_r) sum over the frames both cover; a one-frame receiver divides by one.
   total.formFactor = sum / r.frameCount();
   total.timeError = samples > 1 ? hi - lo : 0.0;
+  // Under the linear basis the form factor is the fitted line's, and the error over time what
+  // the line leaves (docs/formulation.md 8.5).
+  TimeFit::Line line{sum, 0.0};  // one shared frame: its value
+  if (linearTime_ && overlap > 1) {
+    line = fit.fit(shared.centre());
+    total.formFactor = overlap * line.atCentre / r.frameCount();
+    total.formFactorSlope = line.slope;
+    total.timeError = fit.largestResidual(line, shared.centre());
+  }
   // Bounded by motion volumes: where one may enter the link's shaft, a blocker could take all
   // of the unoccluded form factor at frames no sample saw, beside the spread over space. The
   // sum exceeds the error over space, so the link splits in time first, until the frames a
@@ -292,10 +325,15 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   if (options_.boundVisibility && overlap > 1 && visibilityMayChange(pair, begin, end))
     total.timeError = std::max(total.timeError, unoccluded) + total.spaceError;
   // A receiver that outlives the sender spreads what it gathers over frames the sender does
-  // not exist in: that share of the light is misplaced in time.
-  if (overlap < r.frameCount())
-    total.timeError =
-        std::max(total.timeError, sum / overlap * (1.0 - double(overlap) / r.frameCount()));
+  // not exist in: that share of the light is misplaced in time. A line over the receiver's
+  // frames holds part of it: what it cannot hold is the projection's defect.
+  if (overlap < r.frameCount()) {
+    if (linearTime_)
+      total.timeError += projectionDefect(r.frames(), shared, line.atCentre, line.slope);
+    else
+      total.timeError =
+          std::max(total.timeError, sum / overlap * (1.0 - double(overlap) / r.frameCount()));
+  }
   return total;
 }
 

@@ -11,6 +11,7 @@
 #include "solver/accel/occluders.h"
 #include "solver/hr/frame_sample_memo.h"
 #include "solver/hr/oracle.h"
+#include "solver/hr/time_fit.h"
 
 namespace strad {
 
@@ -62,14 +63,14 @@ class BfOracle : public Oracle {
                               const Unoccluded& unoccluded, int frame, OracleWork& work) const;
   double visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                          int frame, OracleWork& work) const;
-  // Calls visit(frame, weight) for each frame of [begin, end) at which to estimate the link,
-  // the weight being the number of frames it stands for.
+  // Calls visit(frame, frames) for each frame of [begin, end) at which to estimate the link,
+  // `frames` being those it stands for (their number is its weight).
   template <typename Visit>
   void forEachTimeSample(const Pair& pair, int begin, int end, Visit&& visit) const;
   // The same among the frames at which the pair's elements face each other (elsewhere their
-  // form factor is 0).
+  // form factor is 0); returns the frames at which they do not.
   template <typename Visit>
-  void forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const;
+  FitFrames forEachFacingFrame(const Pair& pair, int begin, int end, Visit&& visit) const;
   // Whether a face may block the link at one frame of [begin, end) and not at another: a
   // motion volume enters the shaft of a static pair, or any face the shaft between the boxes
   // a moving pair sweeps.
@@ -81,6 +82,7 @@ class BfOracle : public Oracle {
   int rays_;  // shadow rays per link
   int quadratureOrder_;
   int timeSamples_;
+  bool linearTime_;  // the linear time basis: fit a line to the samples (hr/time_fit.h)
 };
 
 }  // namespace strad

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "solver/hr/time_basis.h"
 #include "solver/util/geometry.h"
 
 namespace strad {
@@ -34,7 +35,7 @@ struct Element {
   uint16_t frameEnd = 1;
   Split split = Split::None;
   uint8_t overlayQuadrant = kInPartition;  // an overlay's quadrant of its parent's domain
-  Rgb radiosity{0.0f};                     // B, the solution
+  Rgb radiosity{0.0f};                     // B, the solution (its mean over the frames)
   Rgb gathered{0.0f};  // rho * sum over this element's links of F * B_sender, this iteration
 
   static constexpr uint8_t kInPartition = 255;
@@ -42,6 +43,7 @@ struct Element {
   bool isLeaf() const { return split == Split::None; }
   bool isOverlay() const { return overlayQuadrant != kInPartition; }
   int frameCount() const { return frameEnd - frameBegin; }
+  FrameSpan frames() const { return {frameBegin, frameEnd}; }
 };
 
 // An element's identity that is the same in every solve of the same scene: the face, the

@@ -117,7 +117,7 @@ std::vector<Rgb> HierarchicalSolver::objectRadiosity(int frame) const {
         if (frame < el.frameBegin || frame >= el.frameEnd) continue;
         if (el.isLeaf()) {
           const double a = state_.hierarchy.areaOf(f, domain);
-          sum += a * glm::dvec3(el.radiosity);
+          sum += a * glm::dvec3(state_.hierarchy.radiosityAt(e, frame));
           area += a;
         } else {
           for (int c = 0; c < childCount(el.split); ++c)

@@ -62,7 +62,8 @@ class HierarchicalSolver {
   double pushPull() { return linearSolve_.pushPull(); }
 
  private:
-  // The largest channel of any face's radiosity.
+  // The largest channel of any face's radiosity, its mean over the window under either time
+  // basis: eps's "brightest" means the same for both.
   double largestRadiosity() const;
   double converge();
   // Records a step's change (relative to the largest radiosity) and reports progress.

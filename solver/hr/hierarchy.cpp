@@ -72,9 +72,11 @@ Polygon ParamPolygon::mapOnto(const Polygon& face) const {
   return p;
 }
 
-Hierarchy::Hierarchy(const Placement& placement, FrameWindow window)
+Hierarchy::Hierarchy(const Placement& placement, FrameWindow window, TimeBasis basis)
     : placement_(&placement),
       window_(window),
+      // One frame has no slope: the constant basis is the linear one there.
+      basis_(window.count() > 1 ? basis : TimeBasis::Constant),
       rootCount_(uint32_t(placement.scene().faces.size())) {
   static_assert(kMaxFrames <= std::numeric_limits<decltype(Element::frameEnd)>::max());
   if (window.begin < 0 || window.end > placement.frames() || window.count() < 1 ||
@@ -84,6 +86,7 @@ Hierarchy::Hierarchy(const Placement& placement, FrameWindow window)
   root.frameBegin = uint16_t(window.begin);
   root.frameEnd = uint16_t(window.end);
   elements_.assign(rootCount_, root);
+  if (hasSlopes()) slopes_.assign(rootCount_, Rgb(0.0f));
   for (uint32_t f = 0; f < rootCount_; ++f) jacobians_.push_back(areaJacobian(localFace(f)));
 }
 
@@ -99,6 +102,14 @@ Hierarchy::AreaJacobian Hierarchy::areaJacobian(const Polygon& face) {
   const Vec3 du0 = v[1] - v[0], du1 = v[2] - v[3], dv0 = v[3] - v[0], dv1 = v[2] - v[1];
   return {{glm::dot(n, glm::cross(du0, dv0)), glm::dot(n, glm::cross(du0, dv1)),
            glm::dot(n, glm::cross(du1, dv1)), glm::dot(n, glm::cross(du1, dv0))}};
+}
+
+Rgb Hierarchy::radiosityAt(uint32_t e, int frame) const {
+  const Element& el = elements_[e];
+  if (!hasSlopes()) return el.radiosity;
+  // A line through light that changes faster than the oracle saw can dip below 0 at an end
+  // frame; no radiosity is negative.
+  return glm::max(el.radiosity + float(frame - el.frames().centre()) * slopes_[e], Rgb(0.0f));
 }
 
 uint32_t Hierarchy::faceOf(uint32_t e) const {
@@ -210,6 +221,7 @@ uint32_t Hierarchy::appendChildren(uint32_t e, Split split, int count) {
   for (int i = 0; i < count; ++i) {
     if (child.isOverlay()) child.overlayQuadrant = uint8_t(i);
     elements_.push_back(child);
+    if (hasSlopes()) slopes_.push_back(slopes_[e]);
   }
   elements_[e].split = split;
   elements_[e].firstChild = first;
@@ -228,6 +240,10 @@ uint32_t Hierarchy::splitInTime(uint32_t e) {
   const uint16_t middle = uint16_t(parent.frameBegin + (parent.frameCount() + 1) / 2);
   elements_[first].frameEnd = middle;
   elements_[first + 1].frameBegin = middle;
+  // Each half starts with the parent's line restricted to its frames.
+  for (uint32_t c = first; hasSlopes() && c < first + 2; ++c)
+    elements_[c].radiosity +=
+        float(elements_[c].frames().centre() - parent.frames().centre()) * slopes_[e];
   return first;
 }
 
@@ -244,6 +260,7 @@ uint32_t Hierarchy::overlaysOf(uint32_t e) {
   for (int i = 0; i < 4; ++i) {
     overlay.overlayQuadrant = uint8_t(i);
     elements_.push_back(overlay);
+    if (hasSlopes()) slopes_.push_back(slopes_[e]);
   }
   return it->second;
 }

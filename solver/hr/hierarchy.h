@@ -37,7 +37,7 @@ struct FrameWindow {
 
 class Hierarchy {
  public:
-  Hierarchy(const Placement& placement, FrameWindow window);
+  Hierarchy(const Placement& placement, FrameWindow window, TimeBasis basis = TimeBasis::Constant);
 
   const Placement& placement() const { return *placement_; }
   FrameWindow window() const { return window_; }
@@ -45,6 +45,16 @@ class Hierarchy {
   uint32_t size() const { return uint32_t(elements_.size()); }
   const Element& operator[](uint32_t e) const { return elements_[e]; }
   Element& operator[](uint32_t e) { return elements_[e]; }
+
+  // Under the linear time basis each element's radiosity is a line over its frames: its mean
+  // (Element::radiosity) and a slope per frame, held beside the elements (none under the
+  // constant basis, where the slope is 0).
+  bool hasSlopes() const { return basis_ == TimeBasis::Linear; }
+  Rgb slope(uint32_t e) const { return hasSlopes() ? slopes_[e] : Rgb(0.0f); }
+  void setSlope(uint32_t e, const Rgb& slope) { slopes_[e] = slope; }
+  // The radiosity at a frame of the element's range: mean + slope (frame - centre), and never
+  // below 0.
+  Rgb radiosityAt(uint32_t e, int frame) const;
 
   uint32_t faceOf(uint32_t e) const;
   // One walk up the parent chain finds both the key and the domain.
@@ -60,8 +70,8 @@ class Hierarchy {
   double areaOf(uint32_t e) const;
   double areaOf(uint32_t face, const ParamPolygon& domain) const;
 
-  // Splits a leaf; returns its first child. Children start with the parent's radiosity. An
-  // overlay's space children are overlays; an overlay is never split in time.
+  // Splits a leaf; returns its first child. Children start with the parent's radiosity over
+  // their frames. An overlay's space children are overlays; an overlay is never split in time.
   uint32_t splitInSpace(uint32_t e);
   uint32_t splitInTime(uint32_t e);
   // The first of the four overlays of a time-split element (element.h), made on first use.
@@ -70,7 +80,8 @@ class Hierarchy {
   // Accounted bytes: the elements and the overlays' index (the pool's spare capacity shows in
   // the peak RSS only).
   uint64_t bytes() const {
-    return elements_.size() * sizeof(Element) + overlays_.size() * 2 * sizeof(uint32_t);
+    return elements_.size() * sizeof(Element) + slopes_.size() * sizeof(Rgb) +
+           overlays_.size() * 2 * sizeof(uint32_t);
   }
 
  private:
@@ -84,9 +95,11 @@ class Hierarchy {
 
   const Placement* placement_;
   FrameWindow window_;
+  TimeBasis basis_;
   uint32_t rootCount_;
   std::vector<AreaJacobian> jacobians_;  // per face
   std::vector<Element> elements_;
+  std::vector<Rgb> slopes_;  // per element under the linear basis, empty otherwise
   std::unordered_map<uint32_t, uint32_t> overlays_;  // time-split element -> its first overlay
 };
 

@@ -27,54 +27,101 @@ void LinearSolve::gather() {
   // gathered light by about 1e-6, above what convergence at high reflectance needs.
   Hierarchy& hierarchy = state_.hierarchy;
   gatherSums_.assign(hierarchy.size(), glm::dvec3(0.0));
-  for (const Link& link : state_.links)
-    gatherSums_[link.receiver] += transportedLight(link, hierarchy);
-  state_.overlayCover.scatter(gatherSums_);
+  if (hierarchy.hasSlopes()) {
+    gatherSlopes_.assign(hierarchy.size(), glm::dvec3(0.0));
+    for (uint32_t i = 0; i < state_.links.size(); ++i) {
+      const Link& link = state_.links[i];
+      const TransportedLine line = transportedLine(link, state_.formFactorSlope(i), hierarchy);
+      gatherSums_[link.receiver] += line.mean;
+      gatherSlopes_[link.receiver] += line.slope;
+    }
+  } else {
+    for (const Link& link : state_.links)
+      gatherSums_[link.receiver] += transportedLight(link, hierarchy);
+  }
+  state_.overlayCover.scatter(hierarchy, gatherSums_, gatherSlopes_);
   parallelFor(hierarchy.size(),
               [&](size_t e) { hierarchy[uint32_t(e)].gathered = Rgb(gatherSums_[e]); });
 }
 
-Rgb LinearSolve::pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain, const Rgb& down,
-                          bool emit, double& maxChange) {
+RadiosityLine LinearSolve::lineOf(uint32_t e) const {
+  return {state_.hierarchy[e].radiosity, state_.hierarchy.slope(e)};
+}
+
+void LinearSolve::setLine(uint32_t e, const RadiosityLine& line) {
   Hierarchy& hierarchy = state_.hierarchy;
-  Element& el = hierarchy[e];
-  const Rgb total = down + Rgb(state_.reflectance[face]) * el.gathered;
-  Rgb b;
+  hierarchy[e].radiosity = line.mean;
+  if (hierarchy.hasSlopes()) hierarchy.setSlope(e, line.slope);
+}
+
+RadiosityLine LinearSolve::parentLine(uint32_t e, uint32_t face, const ParamPolygon& domain,
+                                      const RadiosityLine* children) const {
+  const Hierarchy& hierarchy = state_.hierarchy;
+  const Element& el = hierarchy[e];
+  if (el.split == Split::Time) {
+    if (!hierarchy.hasSlopes()) {
+      glm::dvec3 sum(0.0);
+      for (int c = 0; c < 2; ++c)
+        sum += double(hierarchy[el.firstChild + c].frameCount()) * glm::dvec3(children[c].mean);
+      return {Rgb(sum / double(el.frameCount())), Rgb(0.0f)};
+    }
+    TimeProjection projection(el.frames());
+    for (int c = 0; c < 2; ++c) projection.add(children[c], hierarchy[el.firstChild + c].frames());
+    return projection.line();
+  }
+  glm::dvec3 mean(0.0), slope(0.0);
+  double area = 0;
+  for (int c = 0; c < 4; ++c) {
+    const double a = hierarchy.areaOf(face, domain.spaceChild(c));
+    mean += a * glm::dvec3(children[c].mean);
+    slope += a * glm::dvec3(children[c].slope);
+    area += a;
+  }
+  return {Rgb(mean / area), Rgb(slope / area)};
+}
+
+RadiosityLine LinearSolve::pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain,
+                                    const RadiosityLine& down, bool emit, double& maxChange) {
+  Hierarchy& hierarchy = state_.hierarchy;
+  const Element& el = hierarchy[e];
+  const Rgb rho(state_.reflectance[face]);
+  RadiosityLine total{down.mean + rho * el.gathered, down.slope};
+  if (hierarchy.hasSlopes()) total.slope += rho * Rgb(gatherSlopes_[e]);
+  RadiosityLine b;
   if (el.isLeaf()) {
-    b = emit ? Rgb(state_.emission[face]) + total : total;
-    maxChange = std::max(maxChange, double(maxAbs(b - el.radiosity)));
+    b.mean = emit ? Rgb(state_.emission[face]) + total.mean : total.mean;
+    if (el.frameCount() > 1) b.slope = total.slope;
+    const double change = hierarchy.hasSlopes()
+                              ? lineDeviation(b, el.frames(), lineOf(e), el.frames())
+                              : double(maxAbs(b.mean - el.radiosity));
+    maxChange = std::max(maxChange, change);
     state_.radiositySpread[e] = 0.0f;
-  } else if (el.split == Split::Space) {
-    glm::dvec3 sum(0.0);
-    double area = 0;
-    for (int c = 0; c < 4; ++c) {
-      const ParamPolygon child = domain.spaceChild(c);
-      const double a = hierarchy.areaOf(face, child);
-      sum += a * glm::dvec3(pushPull(el.firstChild + c, face, child, total, emit, maxChange));
-      area += a;
-    }
-    b = Rgb(sum / area);
-  } else {
-    glm::dvec3 sum(0.0);
-    for (int c = 0; c < 2; ++c) {
-      const uint32_t child = el.firstChild + c;
-      sum += double(hierarchy[child].frameCount()) *
-             glm::dvec3(pushPull(child, face, domain, total, emit, maxChange));
-    }
-    b = Rgb(sum / double(el.frameCount()));
+    setLine(e, b);
+    return b;
   }
-  if (!el.isLeaf()) {
-    // A bound on how far any descendant strays: symmetric subdivisions can hide a bright
-    // spot from the children's means.
-    float spread = 0.0f;
-    for (int c = 0; c < childCount(el.split); ++c) {
-      const uint32_t child = el.firstChild + c;
-      spread =
-          std::max(spread, maxAbs(hierarchy[child].radiosity - b) + state_.radiositySpread[child]);
-    }
-    state_.radiositySpread[e] = spread;
+  RadiosityLine children[4];
+  for (int c = 0; c < childCount(el.split); ++c) {
+    const uint32_t child = el.firstChild + c;
+    children[c] =
+        el.split == Split::Space
+            ? pushPull(child, face, domain.spaceChild(c), total, emit, maxChange)
+            : pushPull(child, face, domain,
+                       restrictTo(total, el.frames(), hierarchy[child].frames()), emit, maxChange);
   }
-  hierarchy[e].radiosity = b;
+  b = parentLine(e, face, domain, children);
+  // A bound on how far any descendant strays: symmetric subdivisions can hide a bright
+  // spot from the children's means.
+  float spread = 0.0f;
+  for (int c = 0; c < childCount(el.split); ++c) {
+    const uint32_t child = el.firstChild + c;
+    const float stray =
+        hierarchy.hasSlopes()
+            ? float(lineDeviation(children[c], hierarchy[child].frames(), b, el.frames()))
+            : maxAbs(children[c].mean - b.mean);
+    spread = std::max(spread, stray + state_.radiositySpread[child]);
+  }
+  state_.radiositySpread[e] = spread;
+  setLine(e, b);
   return b;
 }
 
@@ -87,7 +134,7 @@ double LinearSolve::pushPull(bool emit) {
       hierarchy.rootCount(),
       [&](size_t f) {
         pushPull(uint32_t(f), uint32_t(f), ParamPolygon::wholeFace(scene.faces[f].vertexCount),
-                 Rgb(0.0f), emit, faceChange[f]);
+                 RadiosityLine{}, emit, faceChange[f]);
       },
       1);
   state_.overlayCover.pull(hierarchy);
@@ -97,36 +144,42 @@ double LinearSolve::pushPull(bool emit) {
   return largest;
 }
 
-Rgb LinearSolve::pull(uint32_t e, uint32_t face, const ParamPolygon& domain) {
-  Hierarchy& hierarchy = state_.hierarchy;
-  Element& el = hierarchy[e];
-  if (el.isLeaf()) return el.radiosity;
-  glm::dvec3 sum(0.0);
-  double weight = 0;
-  for (int c = 0; c < childCount(el.split); ++c) {
-    const uint32_t child = el.firstChild + c;
-    const bool space = el.split == Split::Space;
-    const ParamPolygon childDomain = space ? domain.spaceChild(c) : domain;
-    const double w =
-        space ? hierarchy.areaOf(face, childDomain) : double(hierarchy[child].frameCount());
-    sum += w * glm::dvec3(pull(child, face, childDomain));
-    weight += w;
-  }
-  el.radiosity = Rgb(sum / weight);
-  return el.radiosity;
+RadiosityLine LinearSolve::pull(uint32_t e, uint32_t face, const ParamPolygon& domain) {
+  const Element& el = state_.hierarchy[e];
+  if (el.isLeaf()) return lineOf(e);
+  RadiosityLine children[4];
+  for (int c = 0; c < childCount(el.split); ++c)
+    children[c] =
+        pull(el.firstChild + c, face, el.split == Split::Space ? domain.spaceChild(c) : domain);
+  const RadiosityLine b = parentLine(e, face, domain, children);
+  setLine(e, b);
+  return b;
 }
 
 void LinearSolve::collectLeaves() {
   const Hierarchy& hierarchy = state_.hierarchy;
   leaves_.clear();
-  for (uint32_t e = 0; e < hierarchy.size(); ++e)
-    if (hierarchy[e].isLeaf() && !hierarchy[e].isOverlay()) leaves_.push_back(e);
+  slopedLeaves_.clear();
+  for (uint32_t e = 0; e < hierarchy.size(); ++e) {
+    if (!hierarchy[e].isLeaf() || hierarchy[e].isOverlay()) continue;
+    leaves_.push_back(e);
+    if (hierarchy.hasSlopes() && hierarchy[e].frameCount() > 1) slopedLeaves_.push_back(e);
+  }
 }
 
+// GMRES's vector: every leaf's mean, then under the linear basis the slope of every leaf of more
+// than one frame times its half width, (n - 1) / 2: the slope as the deviation it makes at the
+// end frames, so that the residual's largest entry means the same for both kinds of entry.
 void LinearSolve::setLeaves(const std::vector<double>& x) {
   Hierarchy& hierarchy = state_.hierarchy;
   for (size_t i = 0; i < leaves_.size(); ++i)
     hierarchy[leaves_[i]].radiosity = Rgb(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+  const size_t offset = 3 * leaves_.size();
+  for (size_t i = 0; i < slopedLeaves_.size(); ++i) {
+    const double width = hierarchy[slopedLeaves_[i]].frames().halfWidth();
+    const size_t at = offset + 3 * i;
+    hierarchy.setSlope(slopedLeaves_[i], Rgb(glm::dvec3(x[at], x[at + 1], x[at + 2]) / width));
+  }
   const Scene& scene = state_.scene();
   parallelFor(
       hierarchy.rootCount(),
@@ -138,9 +191,16 @@ void LinearSolve::setLeaves(const std::vector<double>& x) {
 }
 
 void LinearSolve::getLeaves(std::vector<double>& x) const {
-  x.resize(3 * leaves_.size());
+  const Hierarchy& hierarchy = state_.hierarchy;
+  x.resize(3 * (leaves_.size() + slopedLeaves_.size()));
   for (size_t i = 0; i < leaves_.size(); ++i)
-    for (int c = 0; c < 3; ++c) x[3 * i + c] = state_.hierarchy[leaves_[i]].radiosity[c];
+    for (int c = 0; c < 3; ++c) x[3 * i + c] = hierarchy[leaves_[i]].radiosity[c];
+  const size_t offset = 3 * leaves_.size();
+  for (size_t i = 0; i < slopedLeaves_.size(); ++i) {
+    const double width = hierarchy[slopedLeaves_[i]].frames().halfWidth();
+    const Rgb slope = hierarchy.slope(slopedLeaves_[i]);
+    for (int c = 0; c < 3; ++c) x[offset + 3 * i + c] = width * slope[c];
+  }
 }
 
 double LinearSolve::jacobiStep(bool emit) {
@@ -183,7 +243,8 @@ double LinearSolve::converge(const std::function<void(uint64_t)>& scratch,
   collectLeaves();
   std::vector<double> x, b, step;
   getLeaves(x);
-  b.resize(x.size());
+  // Emission is constant in time: no slope.
+  b.assign(x.size(), 0.0);
   for (size_t i = 0; i < leaves_.size(); ++i)
     for (int c = 0; c < 3; ++c) b[3 * i + c] = state_.emission[hierarchy.faceOf(leaves_[i])][c];
   const auto apply = [&](const std::vector<double>& v, std::vector<double>& av) {
@@ -196,8 +257,10 @@ double LinearSolve::converge(const std::function<void(uint64_t)>& scratch,
   scratch(uint64_t(kGmresRestart + 6) * x.size() * sizeof(double));
   // At high reflectance the slowest mode is the uniform one (in a closed scene of one
   // reflectance, exactly: row sums are 1): each cycle first removes the residual's weighted
-  // mean (area times frames) with a uniform correction, channel by channel.
-  std::vector<double> ones(x.size(), 1.0), aOnes, weight(leaves_.size());
+  // mean (area times frames) with a uniform correction, channel by channel: the means 1, the
+  // slopes 0.
+  std::vector<double> ones(x.size(), 0.0), aOnes, weight(leaves_.size());
+  std::fill(ones.begin(), ones.begin() + 3 * leaves_.size(), 1.0);
   apply(ones, aOnes);
   for (size_t i = 0; i < leaves_.size(); ++i)
     weight[i] = hierarchy.areaOf(leaves_[i]) * hierarchy[leaves_[i]].frameCount();
@@ -210,10 +273,8 @@ double LinearSolve::converge(const std::function<void(uint64_t)>& scratch,
       }
       if (!(response > 0)) continue;
       const double shift = residual / response;
-      for (size_t i = 0; i < weight.size(); ++i) {
-        v[3 * i + c] += shift;
-        r[3 * i + c] -= shift * aOnes[3 * i + c];
-      }
+      for (size_t i = 0; i < weight.size(); ++i) v[3 * i + c] += shift;
+      for (size_t i = 0; 3 * i < r.size(); ++i) r[3 * i + c] -= shift * aOnes[3 * i + c];
     }
   };
   // One GMRES cycle at a time, the target following the radiosities found so far: GMRES

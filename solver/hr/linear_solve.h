@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "solver/hr/radiosity_line.h"
 #include "solver/hr/solution.h"
 #include "solver/hr/solve_state.h"
 
@@ -44,24 +45,34 @@ class LinearSolve {
 
   uint64_t iterations() const { return iterations_; }
   // Accounted bytes of gather's sums.
-  uint64_t bytes() const { return gatherSums_.size() * sizeof(glm::dvec3); }
+  uint64_t bytes() const {
+    return (gatherSums_.size() + gatherSlopes_.size()) * sizeof(glm::dvec3);
+  }
 
  private:
   // The change of a step below which the error it leaves is within --tolerance, for a largest
   // radiosity: tolerance x largest x (1 - rho), the step contracting by the largest reflectance.
   double toleranceTarget(double largest) const;
-  Rgb pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain, const Rgb& down, bool emit,
-               double& maxChange);
+  RadiosityLine pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain,
+                         const RadiosityLine& down, bool emit, double& maxChange);
+  // The element's line, set from or pulled up from its children's (space: area-weighted;
+  // time: TimeProjection).
+  RadiosityLine lineOf(uint32_t e) const;
+  void setLine(uint32_t e, const RadiosityLine& line);
+  RadiosityLine parentLine(uint32_t e, uint32_t face, const ParamPolygon& domain,
+                           const RadiosityLine* children) const;
   // Leaves' radiosities to and from GMRES's vectors, and the pull of leaves to their parents.
   void collectLeaves();
   void setLeaves(const std::vector<double>& x);
   void getLeaves(std::vector<double>& x) const;
-  Rgb pull(uint32_t e, uint32_t face, const ParamPolygon& domain);
+  RadiosityLine pull(uint32_t e, uint32_t face, const ParamPolygon& domain);
 
   SolveState& state_;
   PhaseTimes& timing_;
-  std::vector<glm::dvec3> gatherSums_;  // per element, gather's sums in double
-  std::vector<uint32_t> leaves_;        // of the partition, in element order, for GMRES
+  std::vector<glm::dvec3> gatherSums_;    // per element, gather's sums in double
+  std::vector<glm::dvec3> gatherSlopes_;  // the same for slopes, under the linear basis
+  std::vector<uint32_t> leaves_;          // of the partition, in element order, for GMRES
+  std::vector<uint32_t> slopedLeaves_;    // those of more than one frame, under the linear basis
   uint64_t iterations_ = 0;
 };
 

@@ -26,4 +26,12 @@ struct Link {
   }
 };
 
+// A link as refinement makes it, with the slope of its form factor per frame over the frames
+// its ends share (the linear time basis's g1, docs/formulation.md 8.2; 0 under the constant
+// basis, which does not keep it).
+struct MadeLink {
+  Link link;
+  float formFactorSlope = 0.0f;
+};
+
 }  // namespace strad

@@ -6,12 +6,38 @@
 
 namespace strad {
 
-Link linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,
-                      double receiverReflectance, bool spaceSplittable, bool timeSplittable) {
+TransportedLine transportedLine(const Link& link, float formFactorSlope,
+                                const Hierarchy& hierarchy) {
+  const FrameSpan r = hierarchy[link.receiver].frames(), s = hierarchy[link.sender].frames();
+  const int shared = overlapOf(r, s).count();
+  // The link stores F = m g0 / n_r (section 2's form factor); g0 is the line's value at the
+  // centre of the shared frames.
+  const double g0 = double(link.formFactor) * r.count() / shared;
+  const LinkMoments m = linkMoments(r, s, g0, formFactorSlope);
+  const glm::dvec3 b0(hierarchy[link.sender].radiosity), b1(hierarchy.slope(link.sender));
+  TransportedLine line;
+  line.mean = (m.m00 * b0 + m.m01 * b1) / double(r.count());
+  if (r.count() > 1) line.slope = (m.m10 * b0 + m.m11 * b1) / r.slopeNorm();
+  return line;
+}
+
+double errorInReceiver(const Link& link, const Hierarchy& hierarchy) {
+  if (!hierarchy.hasSlopes())
+    return double(maxAbs(hierarchy[link.sender].radiosity)) * link.errorMagnitude();
+  const FrameSpan shared =
+      overlapOf(hierarchy[link.receiver].frames(), hierarchy[link.sender].frames());
+  const double largest = std::max(maxAbs(hierarchy.radiosityAt(link.sender, shared.begin)),
+                                  maxAbs(hierarchy.radiosityAt(link.sender, shared.end - 1)));
+  return largest * link.errorMagnitude();
+}
+
+MadeLink linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,
+                          double receiverReflectance, bool spaceSplittable, bool timeSplittable) {
   const double space = spaceSplittable ? estimate.spaceError : 0.0,
                time = timeSplittable ? estimate.timeError : 0.0;
-  return Link{receiver, sender, float(estimate.formFactor),
-              Link::signedError(receiverReflectance * std::max(space, time), time > space)};
+  return {Link{receiver, sender, float(estimate.formFactor),
+               Link::signedError(receiverReflectance * std::max(space, time), time > space)},
+          float(estimate.formFactorSlope)};
 }
 
 }  // namespace strad

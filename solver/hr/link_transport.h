@@ -5,7 +5,10 @@
 // transport extends: a link carrying a mean and a slope in time (a 2x2 transport between
 // linear time bases), or light between clusters.
 //
-// Today a link transports its sender's mean radiosity with one form factor.
+// Under the constant time basis a link transports its sender's mean radiosity with one form
+// factor. Under the linear basis it transports the sender's mean and slope to the receiver's,
+// through the 2x2 moments of a form factor linear over the frames both cover
+// (docs/formulation.md, section 8.3).
 #pragma once
 
 #include <cstdint>
@@ -17,15 +20,22 @@ namespace strad {
 
 struct LinkEstimate;  // hr/oracle.h
 
-// F * B_sender, in double: what gather adds to the receiver's sum.
+// F * B_sender, in double: what gather adds to the receiver's sum (the constant basis).
 inline glm::dvec3 transportedLight(const Link& link, const Hierarchy& hierarchy) {
   return double(link.formFactor) * glm::dvec3(hierarchy[link.sender].radiosity);
 }
 
-// |error| times the sender's radiosity: the error the link makes in its receiver.
-inline double errorInReceiver(const Link& link, const Hierarchy& hierarchy) {
-  return double(maxAbs(hierarchy[link.sender].radiosity)) * link.errorMagnitude();
-}
+// What gather adds to the receiver's mean and slope under the linear basis, given the slope of
+// the link's form factor per frame.
+struct TransportedLine {
+  glm::dvec3 mean{0.0}, slope{0.0};
+};
+TransportedLine transportedLine(const Link& link, float formFactorSlope,
+                                const Hierarchy& hierarchy);
+
+// |error| times the sender's radiosity (its largest over the frames both cover): the error the
+// link makes in its receiver.
+double errorInReceiver(const Link& link, const Hierarchy& hierarchy);
 
 // A bound on the light the link misses in its receiver (before the receiver's reflectance) by
 // carrying its sender's mean, `senderSpread` bounding how far the sender's descendants stray
@@ -37,7 +47,7 @@ inline double senderSpreadInReceiver(const Link& link, float senderSpread) {
 // The link receiver <- sender of an estimate: its form factor, and as its error the estimate's
 // larger error times the receiver's reflectance, counting only the errors a split can still
 // reduce (in space, in time).
-Link linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,
-                      double receiverReflectance, bool spaceSplittable, bool timeSplittable);
+MadeLink linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,
+                          double receiverReflectance, bool spaceSplittable, bool timeSplittable);
 
 }  // namespace strad

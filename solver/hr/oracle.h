@@ -19,6 +19,9 @@ class FrameSampleMemo;  // hr/frame_sample_memo.h
 
 struct LinkEstimate {
   double formFactor = 0;  // F_{receiver <- sender}, as stored in Link
+  // Under the linear time basis, the slope per frame of the classic form factor over the
+  // frames both cover (docs/formulation.md 8.2); 0 under the constant basis.
+  double formFactorSlope = 0;
   // Estimated errors of formFactor: its variation over the elements' surfaces (at fixed
   // times) and over the frames both cover (at fixed points). Which is larger says whether a
   // refinement splits in space or in time.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "solver/hr/radiosity_line.h"
+
 namespace strad {
 
 namespace {
@@ -95,16 +97,39 @@ void OverlayCover::rebuild(const Hierarchy& h) {
   }
 }
 
-void OverlayCover::scatter(std::vector<glm::dvec3>& gathered) const {
+void OverlayCover::scatter(const Hierarchy& h, std::vector<glm::dvec3>& gathered,
+                           std::vector<glm::dvec3>& slopes) const {
   for (size_t i = 0; i < overlays_.size(); ++i) {
     const glm::dvec3 light = gathered[overlays_[i]];
-    for (uint32_t c = start_[i]; c < start_[i + 1]; ++c)
-      gathered[covered_[c].element] += double(covered_[c].share) * light;
+    const glm::dvec3 slope = slopes.empty() ? glm::dvec3(0.0) : slopes[overlays_[i]];
+    const double centre = h[overlays_[i]].frames().centre();
+    for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
+      const uint32_t x = covered_[c].element;
+      const double share = covered_[c].share;
+      if (slopes.empty()) {
+        gathered[x] += share * light;
+        continue;
+      }
+      gathered[x] += share * (light + (h[x].frames().centre() - centre) * slope);
+      slopes[x] += share * slope;
+    }
   }
 }
 
 void OverlayCover::pull(Hierarchy& h) const {
   for (size_t i = 0; i < overlays_.size(); ++i) {
+    const uint32_t o = overlays_[i];
+    if (h.hasSlopes()) {
+      TimeProjection projection(h[o].frames());
+      for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
+        const uint32_t x = covered_[c].element;
+        projection.add({h[x].radiosity, h.slope(x)}, h[x].frames());
+      }
+      const RadiosityLine line = projection.line();
+      h[o].radiosity = line.mean;
+      h.setSlope(o, line.slope);
+      continue;
+    }
     glm::dvec3 sum(0.0);
     double frames = 0;
     for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
@@ -112,19 +137,24 @@ void OverlayCover::pull(Hierarchy& h) const {
       sum += double(x.frameCount()) * glm::dvec3(x.radiosity);
       frames += x.frameCount();
     }
-    h[overlays_[i]].radiosity = Rgb(sum / frames);
+    h[o].radiosity = Rgb(sum / frames);
   }
 }
 
 void OverlayCover::spread(const Hierarchy& h, std::vector<float>& spread) const {
   for (size_t i = 0; i < overlays_.size(); ++i) {
-    const Rgb b = h[overlays_[i]].radiosity;
+    const uint32_t o = overlays_[i];
+    const RadiosityLine b{h[o].radiosity, h.slope(o)};
     float stray = 0.0f;
     for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
       const uint32_t x = covered_[c].element;
-      stray = std::max(stray, maxAbs(h[x].radiosity - b) + spread[x]);
+      const float off =
+          h.hasSlopes()
+              ? float(lineDeviation({h[x].radiosity, h.slope(x)}, h[x].frames(), b, h[o].frames()))
+              : maxAbs(h[x].radiosity - b.mean);
+      stray = std::max(stray, off + spread[x]);
     }
-    spread[overlays_[i]] = stray;
+    spread[o] = stray;
   }
 }
 

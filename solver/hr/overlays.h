@@ -28,9 +28,13 @@ std::array<uint32_t, 2> timeHalvesOf(Hierarchy& h, uint32_t overlay);
 class OverlayCover {
  public:
   void rebuild(const Hierarchy& h);
-  // Adds each overlay's gathered light to the elements it covers, weighted by their shares.
-  void scatter(std::vector<glm::dvec3>& gathered) const;
-  // Sets each overlay's radiosity to the mean over its life of the elements it covers.
+  // Adds each overlay's gathered light to the elements it covers, weighted by their shares;
+  // under the linear basis its slope too (`slopes`, empty otherwise), each element taking the
+  // overlay's line over its own frames.
+  void scatter(const Hierarchy& h, std::vector<glm::dvec3>& gathered,
+               std::vector<glm::dvec3>& slopes) const;
+  // Sets each overlay's radiosity to the mean over its life of the elements it covers (under
+  // the linear basis, the projection of their lines onto its own).
   void pull(Hierarchy& h) const;
   // Sets each overlay's spread: how far the elements it covers and their descendants stray
   // from its radiosity.

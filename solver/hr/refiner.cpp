@@ -9,20 +9,6 @@
 
 namespace strad {
 
-namespace {
-
-// From the highest hole down, each is filled with the last link (or dropped when it is the
-// last slot itself): deterministic, and no link moves but those that fill a hole.
-void fillHoles(std::vector<Link>& links, std::vector<uint32_t>& holes) {
-  std::sort(holes.begin(), holes.end());
-  for (auto it = holes.rbegin(); it != holes.rend(); ++it) {
-    if (*it != links.size() - 1) links[*it] = links.back();
-    links.pop_back();
-  }
-}
-
-}  // namespace
-
 // Oracle work accumulated per worker thread, summed when the loop is done.
 class Refiner::WorkPerThread {
  public:
@@ -41,7 +27,7 @@ class Refiner::WorkPerThread {
 Refiner::Refiner(SolveState& state)
     : state_(state), planner_(state), splitter_(state.hierarchy), frameSamples_(state.hierarchy) {}
 
-Link Refiner::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const {
+MadeLink Refiner::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const {
   const Hierarchy& hierarchy = state_.hierarchy;
   if (work.memo) work.memo->begin();
   const LinkEstimate e = state_.oracle.estimate(hierarchy, receiver, sender, work);
@@ -50,22 +36,22 @@ Link Refiner::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) con
   // one-frame element keeps the rest.
   const bool canSpace = planner_.splittableInSpace(receiver) || planner_.splittableInSpace(sender);
   const bool canTime = hierarchy[receiver].frameCount() > 1 || hierarchy[sender].frameCount() > 1;
-  const Link link = linkFromEstimate(receiver, sender, e, rho, canSpace, canTime);
-  if (work.memo && planner_.resamplesItsFrames(link)) work.memo->keep();
-  return link;
+  const MadeLink made = linkFromEstimate(receiver, sender, e, rho, canSpace, canTime);
+  if (work.memo && planner_.resamplesItsFrames(made.link)) work.memo->keep();
+  return made;
 }
 
 void Refiner::linkFaces() {
   const std::vector<std::pair<uint32_t, uint32_t>> pairs = initialLinkPairs(state_);
-  std::vector<Link> candidates(pairs.size());
+  std::vector<MadeLink> candidates(pairs.size());
   WorkPerThread work(frameSamples_.forRound());
   parallelFor(pairs.size(), [&](size_t i) {
     candidates[i] = makeLink(pairs[i].first, pairs[i].second, work.local());
   });
   work.addTo(work_);
   frameSamples_.endRound();
-  for (const Link& l : candidates)
-    if (l.carriesAnything()) state_.links.push_back(l);
+  for (const MadeLink& made : candidates)
+    if (made.link.carriesAnything()) state_.appendLink(made);
 }
 
 uint64_t Refiner::refine(uint64_t solveBytes, const std::function<void()>& roundDone) {
@@ -94,7 +80,7 @@ uint64_t Refiner::refine(uint64_t solveBytes, const std::function<void()>& round
     frameSamples_.endRound();
     roundDone();
   }
-  fillHoles(links, holes);
+  state_.removeLinks(holes);
   work.addTo(work_);
   if (refined > 0) state_.overlayCover.rebuild(state_.hierarchy);
   return refined;
@@ -106,13 +92,14 @@ void Refiner::capRound(uint64_t solveBytes) {
   const uint64_t refining = uint64_t(std::count_if(
       plans_.begin(), plans_.end(), [](const Refinement& r) { return r.element != kNoElement; }));
   // The memo only saves time: near the cap it goes first.
+  const uint64_t elementBytes = state_.bytesPerElement(), linkBytes = state_.bytesPerLink();
   const uint64_t next = state_.bytes() + bytes() + solveBytes + frameSamples_.bytes() +
-                        4 * refining * (sizeof(Element) + sizeof(Link));
+                        4 * refining * (elementBytes + linkBytes);
   const uint64_t cap = state_.settings.maxMemoryBytes;
   if (cap != 0 && next > cap / 2) frameSamples_.clear();
   enforceMemoryCap(cap,
-                   state_.hierarchy.bytes() + 4 * refining * sizeof(Element) +
-                       (state_.links.size() + 4 * refining) * sizeof(Link),
+                   state_.hierarchy.bytes() + 4 * refining * elementBytes +
+                       (state_.links.size() + 4 * refining) * linkBytes,
                    "the hierarchy's elements and links after this refinement round");
 }
 
@@ -149,10 +136,10 @@ void Refiner::linkChildren(const std::vector<uint32_t>& childStart, WorkPerThrea
       const Element& ce = state_.hierarchy[child];
       // Links join elements whose lives overlap.
       if (ce.frameEnd <= other.frameBegin || other.frameEnd <= ce.frameBegin) continue;
-      Link& made = children_[childStart[r] + c];
+      MadeLink& made = children_[childStart[r] + c];
       made = receiverSide ? makeLink(child, parent.sender, work.local())
                           : makeLink(parent.receiver, child, work.local());
-      childExists_[childStart[r] + c] = made.carriesAnything();
+      childExists_[childStart[r] + c] = made.link.carriesAnything();
     }
   });
 }
@@ -167,9 +154,9 @@ void Refiner::placeChildren(const std::vector<uint32_t>& childStart, std::vector
       if (!childExists_[c]) continue;
       if (slot == kNoElement) {
         slot = uint32_t(state_.links.size());
-        state_.links.push_back(children_[c]);
+        state_.appendLink(children_[c]);
       } else {
-        state_.links[slot] = children_[c];
+        state_.setLink(slot, children_[c]);
       }
       next.push_back(slot);
       slot = kNoElement;

@@ -43,7 +43,7 @@ class Refiner {
  private:
   class WorkPerThread;
 
-  Link makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const;
+  MadeLink makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const;
   // Checks the memory cap (util/memory_cap.h) for the round plans_ holds.
   void capRound(uint64_t solveBytes);
   // Splits the planned elements of pending_[j] serially, in order; returns the offsets in
@@ -65,7 +65,7 @@ class Refiner {
   std::vector<uint8_t> asks_;
   std::vector<uint32_t> pending_;
   std::vector<Refinement> plans_;
-  std::vector<Link> children_;
+  std::vector<MadeLink> children_;
   std::vector<uint8_t> childExists_;
   std::vector<uint32_t> childElements_;
   OracleWork work_;

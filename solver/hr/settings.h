@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/hr/mode.h"
+#include "solver/hr/time_basis.h"
 #include "solver/util/sampling.h"
 
 namespace strad {
@@ -50,6 +51,9 @@ struct SolverSettings {
   int raysPerLink = 16;     // shadow rays per link (stratified, deterministic jitter)
   int quadratureOrder = 3;  // receiver points per side for a link's form factor, at most 16
   int timeSamples = 4;      // frames sampled per link where its form factor may vary in time
+  // How an element's radiosity may change over its frames (hr/time_basis.h): constant, or a
+  // mean and a slope. Only space-time elements of more than one frame can tell them apart.
+  TimeBasis timeBasis = TimeBasis::Constant;
   // The memory cap (util/memory_cap.h), checked once per refinement round and before the
   // visibility structures are built; 0 for none. Not a report setting: it changes whether a
   // run ends, never its numbers.
@@ -89,6 +93,7 @@ void forEachField(Visit&& visit,
   visit("rays_per_link", s.raysPerLink...);
   visit("quadrature_order", s.quadratureOrder...);
   visit("time_samples", s.timeSamples...);
+  visit("time_basis", s.timeBasis...);
 }
 
 }  // namespace strad

@@ -10,7 +10,9 @@ namespace strad {
 
 SolveState::SolveState(const Placement& placement, const Oracle& oracle, SolverSettings settings,
                        FrameWindow window)
-    : oracle(oracle), settings(std::move(settings)), hierarchy(placement, window) {
+    : oracle(oracle),
+      settings(std::move(settings)),
+      hierarchy(placement, window, this->settings.timeBasis) {
   if (!this->settings.eps) throw std::logic_error("SolveState: settings not resolved (no eps)");
   const Scene& scene = placement.scene();
   for (uint32_t f = 0; f < scene.faces.size(); ++f) {
@@ -21,9 +23,31 @@ SolveState::SolveState(const Placement& placement, const Oracle& oracle, SolverS
   }
 }
 
+void SolveState::appendLink(const MadeLink& made) {
+  links.push_back(made.link);
+  if (hierarchy.hasSlopes()) formFactorSlopes.push_back(made.formFactorSlope);
+}
+
+void SolveState::setLink(uint32_t slot, const MadeLink& made) {
+  links[slot] = made.link;
+  if (hierarchy.hasSlopes()) formFactorSlopes[slot] = made.formFactorSlope;
+}
+
+void SolveState::removeLinks(std::vector<uint32_t>& slots) {
+  // From the highest slot down, each is filled with the last link (or dropped when it is the
+  // last itself): deterministic, and no link moves but those that fill a slot.
+  std::sort(slots.begin(), slots.end());
+  for (auto it = slots.rbegin(); it != slots.rend(); ++it) {
+    const uint32_t last = uint32_t(links.size() - 1);
+    if (*it != last) setLink(*it, {links[last], formFactorSlope(last)});
+    links.pop_back();
+    if (hierarchy.hasSlopes()) formFactorSlopes.pop_back();
+  }
+}
+
 uint64_t SolveState::bytes() const {
-  return hierarchy.bytes() + links.size() * sizeof(Link) + radiositySpread.size() * sizeof(float) +
-         overlayCover.bytes();
+  return hierarchy.bytes() + links.size() * sizeof(Link) + formFactorSlopes.size() * sizeof(float) +
+         radiositySpread.size() * sizeof(float) + overlayCover.bytes();
 }
 
 }  // namespace strad

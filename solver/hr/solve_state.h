@@ -21,13 +21,30 @@ struct SolveState {
              FrameWindow window);
 
   const Scene& scene() const { return hierarchy.placement().scene(); }
+  // The links and their slopes (under the linear basis) change together through these.
+  void appendLink(const MadeLink& made);
+  void setLink(uint32_t slot, const MadeLink& made);
+  // Removes the links at `slots`, each filled with the last link from the highest down.
+  void removeLinks(std::vector<uint32_t>& slots);
+  float formFactorSlope(uint32_t link) const {
+    return formFactorSlopes.empty() ? 0.0f : formFactorSlopes[link];
+  }
+  // What one more element and one more link hold (with their slopes under the linear basis).
+  uint64_t bytesPerElement() const {
+    return sizeof(Element) + (hierarchy.hasSlopes() ? sizeof(Rgb) : 0);
+  }
+  uint64_t bytesPerLink() const {
+    return sizeof(Link) + (hierarchy.hasSlopes() ? sizeof(float) : 0);
+  }
   // Accounted bytes of the elements, links, spreads and overlay cover held now.
   uint64_t bytes() const;
 
   const Oracle& oracle;
   SolverSettings settings;
   Hierarchy hierarchy;
-  std::vector<Link> links;                        // in the order refinement left them
+  std::vector<Link> links;  // in the order refinement left them
+  // Per link under the linear time basis (where the hierarchy has slopes), empty otherwise.
+  std::vector<float> formFactorSlopes;
   std::vector<glm::dvec3> reflectance, emission;  // per face, from its material
   double maxReflectance = 0;                      // largest reflectance component of any face
   // Per element, a bound on how far its descendants' radiosities stray from its own

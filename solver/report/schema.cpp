@@ -16,6 +16,9 @@ nlohmann::json valueToJson(const V& value) {
 nlohmann::json valueToJson(const std::optional<double>& value) {
   return value.value();
 }
+nlohmann::json valueToJson(TimeBasis basis) {
+  return timeBasisName(basis);
+}
 
 struct Writer {
   nlohmann::json& j;
@@ -40,12 +43,25 @@ void read(const JsonCursor& c, uint64_t& x) {
 void read(const JsonCursor& c, std::string& x) {
   x = c.string();
 }
+void read(const JsonCursor& c, TimeBasis& x) {
+  const std::optional<TimeBasis> basis = timeBasisNamed(c.string());
+  if (!basis) {
+    std::string known;
+    for (const std::string& name : timeBasisNames()) known += (known.empty() ? "" : ", ") + name;
+    c.fail("is \"" + c.string() + "\", not a time basis (known: " + known + ")");
+  }
+  x = *basis;
+}
 
 struct Reader {
   const JsonCursor& c;
   template <typename V>
   void operator()(const char* key, V& value) const {
     read(c[key], value);
+  }
+  // Reports before the linear time basis had only the constant one.
+  void operator()(const char* key, TimeBasis& value) const {
+    if (const auto found = c.find(key)) read(*found, value);
   }
 };
 

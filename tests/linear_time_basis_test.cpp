@@ -1,0 +1,213 @@
+// The linear time basis in the solver against its equivalences (docs/formulation.md 8.7): a
+// link whose light is linear over its frames is exact with one time element (by hand, through
+// gather and push-pull); one-frame leaves give frame by frame; a static scene gives the static
+// solution with no time split; both furnaces and energy balance hold at every frame.
+#include <catch2/catch.hpp>
+
+#include "baseline/frame_by_frame.h"
+#include "baseline/space_time.h"
+#include "solver/hr/linear_solve.h"
+#include "solver/hr/oracle.h"
+#include "solver/scene/scene_builder.h"
+#include "tests/support.h"
+
+using namespace strad;
+
+namespace {
+
+SolverSettings linearSettings() {
+  SolverSettings settings;
+  settings.timeBasis = TimeBasis::Linear;
+  return settings;
+}
+
+double largestRelativeDifference(const Solution& a, const Solution& b) {
+  double worst = 0;
+  for (size_t o = 0; o < a.objects.size(); ++o)
+    for (int k = 0; k < a.frames; ++k) {
+      const Rgb x = a.objects[o].perFrame[k], y = b.objects[o].perFrame[k];
+      const double scale = std::max(1e-30, double(std::max(maxAbs(x), maxAbs(y))));
+      worst = std::max(worst, double(maxAbs(x - y)) / scale);
+    }
+  return worst;
+}
+
+// blocker-crossing's emitter and receiver squares (faces 0 and 1) over its 40 frames, with
+// links made by hand.
+struct HandLinks {
+  Scene scene = test::analyticScene("blocker-crossing");
+  SolveSetup setup;
+  SolveState state;
+  PhaseTimes timing;
+  LinearSolve solve{state, timing};
+  static constexpr uint32_t kEmitter = 0, kReceiver = 1;
+  static constexpr double kEmission = 2.0, kReflectance = 0.5;
+
+  explicit HandLinks(TimeBasis basis)
+      : setup(scene, SolverSettings{}),
+        state(setup.placement(), setup.oracle(), withBasis(setup.settings(Mode::SpaceTime), basis),
+              {0, 40}) {}
+  static SolverSettings withBasis(SolverSettings s, TimeBasis basis) {
+    s.timeBasis = basis;
+    return s;
+  }
+  // The receiver's radiosity at every frame after gather and push-pull, the emitter at E.
+  std::vector<double> receiverAfterOneStep() {
+    solve.jacobiStep();  // nothing gathered yet: B = E
+    solve.jacobiStep();
+    std::vector<double> b;
+    for (int k = 0; k < 40; ++k) {
+      const Hierarchy& h = state.hierarchy;
+      uint32_t e = kReceiver;
+      while (!h[e].isLeaf()) e = h[e].firstChild + (k >= h[h[e].firstChild].frameEnd ? 1 : 0);
+      b.push_back(h.radiosityAt(e, k).x);
+    }
+    return b;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("linear light over a link's frames is exact with one time element", "[linear-basis]") {
+  // G(k) = g0 + g1 (k - c) over all 40 frames, by hand: the receiver reads rho G(k) E.
+  const double g0 = 0.2, g1 = 0.004, c = 19.5;
+  HandLinks linear(TimeBasis::Linear);
+  linear.state.appendLink(
+      {Link{HandLinks::kReceiver, HandLinks::kEmitter, float(g0), 0.0f}, float(g1)});
+  const std::vector<double> b = linear.receiverAfterOneStep();
+  for (int k = 0; k < 40; ++k) {
+    INFO("frame " << k);
+    CHECK(b[k] == Approx(0.5 * 2.0 * (g0 + g1 * (k - c))).epsilon(1e-6));
+  }
+  // The constant basis holds the mean: off by rho |g1| E (n - 1) / 2 at the end frames.
+  HandLinks constant(TimeBasis::Constant);
+  constant.state.appendLink({Link{HandLinks::kReceiver, HandLinks::kEmitter, float(g0), 0.0f}});
+  const std::vector<double> mean = constant.receiverAfterOneStep();
+  CHECK(mean[0] == Approx(0.5 * 2.0 * g0).epsilon(1e-6));
+  CHECK(std::abs(mean[0] - b[0]) == Approx(0.5 * 2.0 * g1 * c).epsilon(1e-4));
+}
+
+TEST_CASE("light over part of a receiver's frames is projected onto its line", "[linear-basis]") {
+  // The emitter split in time; its first half, [0, 20), lights the whole receiver [0, 40): the
+  // receiver's line is the projection of the light rho G(k) E, which is 0 after frame 19.
+  HandLinks h(TimeBasis::Linear);
+  const uint32_t first = h.state.hierarchy.splitInTime(HandLinks::kEmitter);
+  const double g0 = 0.2, g1 = -0.003, ck = 9.5, c = 19.5;
+  // F = m g0 / n_r.
+  h.state.appendLink({Link{HandLinks::kReceiver, first, float(20 * g0 / 40), 0.0f}, float(g1)});
+  const std::vector<double> b = h.receiverAfterOneStep();
+  double sum = 0, moment = 0;
+  for (int k = 0; k < 20; ++k) {
+    const double light = 0.5 * 2.0 * (g0 + g1 * (k - ck));
+    sum += light;
+    moment += light * (k - c);
+  }
+  const double mean = sum / 40, slope = moment / FrameSpan{0, 40}.slopeNorm();
+  const Hierarchy& hierarchy = h.state.hierarchy;
+  CHECK(hierarchy[HandLinks::kReceiver].radiosity.x == Approx(mean).epsilon(1e-6));
+  CHECK(hierarchy.slope(HandLinks::kReceiver).x == Approx(slope).epsilon(1e-5));
+  // The line dips below 0 at the last frames, where frame k reads 0.
+  CHECK(mean + slope * (39 - c) < 0);
+  for (int k = 0; k < 40; ++k) {
+    INFO("frame " << k);
+    CHECK(b[k] == Approx(std::max(0.0, mean + slope * (k - c))).margin(1e-7));
+  }
+}
+
+TEST_CASE("linear, split to one-frame leaves, is frame by frame", "[linear-basis]") {
+  const Scene scene = test::analyticScene("blocker-crossing");
+  SolverSettings settings = linearSettings();
+  settings.tolerance = 1e-9;
+  const SolveSetup setup(scene, settings);
+  const Solution frames = solveFrameByFrame(setup);
+  HierarchicalSolver spacetime(setup.placement(), setup.oracle(),
+                               setup.settings(Mode::FrameByFrame), {0, setup.frames()});
+  spacetime.splitToOneFrameLeaves();
+  spacetime.solve();
+  for (int k = 0; k < setup.frames(); ++k) {
+    const std::vector<Rgb> b = spacetime.objectRadiosity(k);
+    for (size_t o = 0; o < b.size(); ++o) {
+      INFO(frames.objects[o].name << " at frame " << k);
+      const double scale = std::max(1e-30, double(maxAbs(frames.objects[o].perFrame[k])));
+      CHECK(double(maxAbs(frames.objects[o].perFrame[k] - b[o])) / scale < 1e-6);
+    }
+  }
+  // Frame by frame has no slopes to hold: it is the constant basis's to the bit.
+  SolverSettings constant = settings;
+  constant.timeBasis = TimeBasis::Constant;
+  const Solution same = solveFrameByFrame(SolveSetup(scene, constant));
+  CHECK(largestRelativeDifference(frames, same) == 0.0);
+}
+
+TEST_CASE("linear: nothing moves, no time split, and the static solution", "[linear-basis]") {
+  const Scene scene = test::analyticScene("static-room");
+  const SolveSetup setup(scene, linearSettings());
+  const Solution frames = solveFrameByFrame(setup);
+  const Solution spacetime = solveSpaceTime(setup);
+  CHECK(spacetime.counts.timeSplits == 0);
+  CHECK(spacetime.counts.pushdowns == 0);
+  CHECK(largestRelativeDifference(frames, spacetime) < 1e-9);
+  CHECK(spacetime.counts.links == frames.counts.links / uint64_t(scene.animation.frames));
+}
+
+TEST_CASE("linear: the moving-block furnace gives E / (1 - rho) at every frame", "[linear-basis]") {
+  // E = 1 and rho = 0.5 on every face: B = 2 everywhere at every frame (the scene's
+  // description). The static furnace has one frame, where the bases are one.
+  const Scene scene = test::analyticScene("furnace-moving-block");
+  for (const char* oracle : {"bf", "volumes"}) {
+    SolverSettings settings = linearSettings();
+    settings.minArea = 0.04;  // as the constant basis's furnace test: time, not space, here
+    settings.oracle = oracle;
+    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+    for (const ObjectRadiosity& o : st.objects)
+      for (int k = 0; k < st.frames; ++k) {
+        INFO(oracle << ": " << o.name << " frame " << k);
+        CHECK(o.perFrame[k].x == Approx(2.0).epsilon(0.02));
+      }
+  }
+}
+
+TEST_CASE("linear: energy balances at every frame of a moving scene", "[linear-basis]") {
+  SceneBuilder b("moving-room", 8, 1.0);
+  const uint32_t wall = b.material("wall", 0.6), crate = b.material("crate", 0.4),
+                 lamp = b.material("lamp", 0.2, 10.0);
+  b.object("room").box(wall, {0, 0, 0}, {4, 3, 4}, true);
+  b.object("lamp").box(lamp, {1.5, 2.5, 1.5}, {2.5, 2.6, 2.5}, false);
+  Keyframe from, to;
+  from.pose.translation = Vec3(0.5, 0.0, 0.5);
+  to.time = 1.0;
+  to.pose.translation = Vec3(2.5, 0.0, 2.5);
+  b.object("crate", Motion({from, to})).box(crate, {0, 0.3, 0}, {1, 1.3, 1}, false);
+  const Scene scene = b.build();
+  for (const char* oracle : {"bf", "bf-overlay"}) {
+    SolverSettings settings = linearSettings();
+    settings.oracle = oracle;
+    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+    CHECK(st.counts.timeSplits > 0);
+    for (int k = 0; k < st.frames; ++k) {
+      double received = 0, leaving = 0;
+      for (size_t o = 0; o < scene.objects.size(); ++o) {
+        const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
+        const double bk = st.objects[o].perFrame[k].x;
+        received += st.objects[o].area * (bk - m.emission.x) / m.reflectance.x;
+        leaving += st.objects[o].area * bk;
+      }
+      INFO(oracle << " frame " << k);
+      CHECK(received == Approx(leaving).epsilon(0.02));
+    }
+  }
+}
+
+TEST_CASE("linear: a transient blocker's shadow is kept and the rest is exact", "[linear-basis]") {
+  const Scene scene = test::analyticScene("blocker-crossing");
+  const Solution st = solveSpaceTime(SolveSetup(scene, linearSettings()));
+  // The scene's description: F = 0.199825 unshadowed, about 0.1266 at frames 10 to 14.
+  for (int k = 0; k < st.frames; ++k) {
+    INFO("frame " << k);
+    const double receiver = st.objects[1].perFrame[k].x;
+    if (k >= 10 && k <= 14)
+      CHECK(receiver == Approx(0.1266).epsilon(0.05));
+    else
+      CHECK(receiver == Approx(0.199825).epsilon(0.01));
+  }
+}
