@@ -4,9 +4,11 @@
 
 #include "baseline/solve.h"
 #include "cli/progress_bar.h"
+#include "solver/analysis/temporal_jump.h"
 #include "solver/report/resource_usage.h"
 #include "solver/report/sweep_report.h"
 #include "solver/util/format.h"
+#include "solver/util/timer.h"
 
 namespace strad {
 
@@ -50,14 +52,20 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {
   GridFrameSampler sampler(reference.grid, reference.reference.samples.frames);
+  TemporalJumps jumps(reference.grid, reference.reference.samples.frames);
+  double jumpSeconds = 0;
   JudgedSolution judged;
   judged.solution =
-      solveInMode(setup, mode, [&sampler](const HierarchicalSolver& solver, FrameWindow window) {
+      solveInMode(setup, mode, [&](const HierarchicalSolver& solver, FrameWindow window) {
         sampler.observe(solver.hierarchy(), window);
+        const auto start = Clock::now();
+        jumps.observe(solver.hierarchy(), window);
+        jumpSeconds += secondsSince(start);
       });
   judged.accuracy =
       errorAgainstReference(reference.grid, reference.reference.samples, sampler.finish());
-  judged.evaluationSeconds = sampler.seconds();
+  judged.accuracy.temporalJump = jumps.relativeTo(reference.reference.samples.radiosity);
+  judged.evaluationSeconds = sampler.seconds() + jumpSeconds;
   warnIfReferenceTooCoarse(judged.accuracy.error.max, reference, runLabel(judged.solution));
   return judged;
 }

@@ -4,6 +4,8 @@
 // the norm.
 #pragma once
 
+#include <optional>
+
 #include "solver/analysis/grid_frames.h"
 
 namespace strad {
@@ -22,6 +24,10 @@ struct ReferenceError {
   // both frames counts as RelativeRms counts a black reference: 0 when the solution does not
   // change between them, 1 (all error) when it does.
   double flicker = 0;
+  // What pops where a point's time leaf changes, relative to the reference
+  // (analysis/temporal_jump.h); measured by a judged solve, absent from a reference's
+  // self-error and from reports before it.
+  std::optional<RadiosityDifference> temporalJump;
 };
 
 // Throws std::invalid_argument when `solution` is not sampled at the reference's frames on
