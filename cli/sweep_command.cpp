@@ -1,6 +1,6 @@
 // strad sweep SCENE --reference FILE [--modes LIST] [--eps LIST] [--min-area LIST]
-// [--oracle LIST] [--report FILE], or --collect RUN[,RUN...]: runs judged against a reference,
-// with each mode's Pareto front and the equal-error speedups (SPEC section 5).
+// [--oracle LIST] [--time-basis LIST] [--report FILE], or --collect RUN[,RUN...]: runs judged
+// against a reference, with each mode's Pareto front and the equal-error speedups (SPEC section 5).
 
 #include <algorithm>
 #include <array>
@@ -22,7 +22,7 @@ namespace {
 struct SweepPlan {
   std::string referencePath;
   std::optional<std::vector<Mode>> modes;
-  std::optional<std::vector<std::string>> oracles, collect;
+  std::optional<std::vector<std::string>> oracles, timeBases, collect;
   std::optional<std::vector<double>> eps, minAreas;
   std::vector<double> errorLevels = {0.05, 0.10};
   SolverSettings settings;  // the values of the flags that are not swept
@@ -40,19 +40,23 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
     for (const std::optional<double>& eps : epsList)
       for (double minArea : plan.minAreas.value_or(std::vector<double>{defaults.minArea}))
         for (const std::string& oracle :
-             plan.oracles.value_or(std::vector<std::string>{defaults.oracle})) {
-          SolverSettings settings = plan.settings;
-          settings.eps = eps;
-          settings.minArea = minArea;
-          settings.oracle = oracle;
-          // A swept setting is given, a list or not.
-          if (plan.eps) settings.given->insert("eps");
-          if (plan.minAreas) settings.given->insert("min_area");
-          if (plan.oracles) settings.given->insert("oracle");
-          const SolveSetup setup(scene, settings);
-          JudgedSolution judged = solveJudged(setup, mode, reference);
-          runs.push_back({std::move(judged.solution), judged.accuracy});
-        }
+             plan.oracles.value_or(std::vector<std::string>{defaults.oracle}))
+          for (const std::string& basis : plan.timeBases.value_or(
+                   std::vector<std::string>{timeBasisName(defaults.timeBasis)})) {
+            SolverSettings settings = plan.settings;
+            settings.eps = eps;
+            settings.minArea = minArea;
+            settings.oracle = oracle;
+            settings.timeBasis = *timeBasisNamed(basis);
+            // A swept setting is given, a list or not.
+            if (plan.eps) settings.given->insert("eps");
+            if (plan.minAreas) settings.given->insert("min_area");
+            if (plan.oracles) settings.given->insert("oracle");
+            if (plan.timeBases) settings.given->insert("time_basis");
+            const SolveSetup setup(scene, settings);
+            JudgedSolution judged = solveJudged(setup, mode, reference);
+            runs.push_back({std::move(judged.solution), judged.accuracy});
+          }
   return runs;
 }
 
@@ -123,7 +127,7 @@ int runSweepCommand(const Arguments& arguments) {
   SweepPlan plan;
   CommandLine commandLine(
       "sweep SCENE --reference FILE [--modes LIST] [--eps LIST] [--min-area LIST] "
-      "[--oracle LIST] [--report FILE] [options]\n"
+      "[--oracle LIST] [--time-basis LIST] [--report FILE] [options]\n"
       "       strad sweep SCENE --reference FILE --collect RUN[,RUN...] [--report FILE]",
       "Solves SCENE at every combination of the listed modes and settings (comma-separated\n"
       "lists), judges each run against the reference (strad reference) and writes a\n"
@@ -165,6 +169,17 @@ int runSweepCommand(const Arguments& arguments) {
                             SolverSettings{}.oracle + ")",
                         [&](const std::string& v) {
                           plan.oracles = parseDistinctList("--oracle", v, oracle, itself);
+                        });
+  commandLine.addOption("--time-basis", "LIST",
+                        "time bases to sweep, among constant, linear, each once (default " +
+                            std::string(timeBasisName(SolverSettings{}.timeBasis)) + ")",
+                        [&](const std::string& v) {
+                          plan.timeBases = parseDistinctList(
+                              "--time-basis", v,
+                              [](const std::string& flag, const std::string& item) {
+                                return parseChoice(flag, item, timeBasisNames());
+                              },
+                              itself);
                         });
   commandLine.addOption("--error-levels", "LIST",
                         "errors (max_rel_rms, each > 0, each once) at which to give the "

@@ -54,6 +54,11 @@ def megabytes(n):
     return "%.1f MB" % (n / MB)
 
 
+def jump(run):
+    """The temporal jump cell: its mean where the run measured it."""
+    return percent(run["temporal_jump"]["mean_rel_rms"]) if "temporal_jump" in run else "n/a"
+
+
 def row(*cells):
     """The start of a Markdown table row with these cells."""
     return "| " + " | ".join(cells) + " |"
@@ -138,7 +143,7 @@ class PaperFromFixtures(Rendered):
             self.assertRow(trade, "ACTOR", r["mode"], "eps %g, min area %g, %s" % (
                 s["eps"], s["min_area"], s["oracle"]), seconds(r["timing"]["total_s"]),
                 percent(r["error"]["max_rel_rms"]), percent(r["smooth_error"]["max_rel_rms"]),
-                percent(r["flicker"]), "{:,}".format(r["counts"]["elements"]),
+                percent(r["flicker"]), jump(r), "{:,}".format(r["counts"]["elements"]),
                 "yes" if i in pooled[r["mode"]] else "")
 
     def test_oracles_per_front_and_at_the_same_settings(self):
@@ -161,7 +166,7 @@ class PaperFromFixtures(Rendered):
             c = r["counts"]
             self.assertRow(oracles, "actor", r["settings"]["oracle"], "eps %g, min area %g" % (
                 default["eps"], default["min_area"]), seconds(r["timing"]["total_s"]),
-                percent(r["error"]["max_rel_rms"]), percent(r["flicker"]),
+                percent(r["error"]["max_rel_rms"]), percent(r["flicker"]), jump(r),
                 "{:,}".format(c["links"]), "{:,}".format(c["time_splits"]),
                 "{:,}".format(c["pushdowns"]), megabytes(r["memory"]["hierarchy_bytes"]),
                 "yes" if i in fronts[r["settings"]["oracle"]] else "")

@@ -46,7 +46,7 @@ paper 1
 reference 4
 render 2
 sweep 4
-sweep_run 68"
+sweep_run 104"
     ;;
   sweep)
     # A copy of the binary, to make it newer below.
@@ -62,7 +62,8 @@ sweeps:
   error_levels: [0.05, 0.1]
   modes:
     static: {eps: [0.04, 0.02], min_area: [0.02], oracle: [bf]}
-    spacetime: {eps: [0.04, 0.02], min_area: [default], oracle: [bf]}
+    spacetime: {eps: [0.04, 0.02], min_area: [default], oracle: [bf],
+                time_basis: [constant, linear]}
 main_job: {enabled: false}
 YAML
     snakemake_in --configfile "$work/config.yaml" -n --quiet >"$work/dry-run.txt" 2>&1 ||
@@ -71,16 +72,21 @@ YAML
     expect_counts "$work/counts.txt" "all 1
 reference 1
 sweep 1
-sweep_run 4"
+sweep_run 6"
     snakemake_in --configfile "$work/config.yaml" --cores 2 --quiet >"$work/run.txt" 2>&1 ||
       { cat "$work/run.txt"; exit 1; }
     /usr/bin/python3 - "$work/reports/sweeps/blocker-passing-sweep.json" <<'PY'
 import json, sys
 sweep = json.load(open(sys.argv[1]))
 assert sweep["format"] == "strad-sweep/1", sweep["format"]
-assert sorted(r["mode"] for r in sweep["runs"]) == ["spacetime"] * 2 + ["static"] * 2
+assert sorted(r["mode"] for r in sweep["runs"]) == ["spacetime"] * 4 + ["static"] * 2
+# Each time basis is a variant of its own, with its own front.
+bases = sorted(r["settings"]["time_basis"] for r in sweep["runs"] if r["mode"] == "spacetime")
+assert bases == ["constant"] * 2 + ["linear"] * 2, bases
+assert sorted(sweep["equal_error_speedup_by_oracle"]) == ["bf", "bf+linear"]
+assert all("temporal_jump" in r for r in sweep["runs"])
 assert all(r["error"]["max_rel_rms"] >= 0 for r in sweep["runs"])
-assert [f["mode"] for f in sweep["fronts"]] == ["static", "spacetime"]
+assert [f["mode"] for f in sweep["fronts"]] == ["static"] + ["spacetime"] * 3
 assert [e["error"] for e in sweep["equal_error_speedup"]] == [0.05, 0.1]
 # `default` solves at the scene-relative default min area.
 areas = {r["mode"]: r["settings"]["min_area"] for r in sweep["runs"]}
@@ -95,7 +101,7 @@ PY
     job_counts "$work/rerun.txt" >"$work/counts.txt"
     expect_counts "$work/counts.txt" "all 1
 sweep 1
-sweep_run 4"
+sweep_run 6"
     ;;
   *)
     echo "usage: workflow_test.sh dry-run|sweep REPO STRAD" >&2

@@ -49,6 +49,14 @@ sweeps:
       min_area: [default]
       # bf-overlay is bf with the other policy for competing subdivisions (overlays).
       oracle: [bf, bf-uniform, bf-overlay, volumes, bounded, bf-receiver]
+      # Both time bases (docs/formulation.md, section 8) with the BF oracles, which differ in
+      # where they sample and how they split; the bounding and budget oracles keep the
+      # constant basis here, for the main job's time.
+      time_basis: [constant, linear]
+      time_basis_by_oracle:
+        volumes: [constant]
+        bounded: [constant]
+        bf-receiver: [constant]
       # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
       # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at
       # 0.001 takes 11 s; LIGHT, 1 thread: volumes 1137 s at eps 0.001).

@@ -34,8 +34,21 @@ def mode_name(mode):
     return "frame by frame" if mode == "static" else "space-time"
 
 
+def variant(settings):
+    """A run's oracle, with "+linear" under the linear time basis: strad sweep's name for what
+    has a front of its own (reports before the time basis have the constant one)."""
+    basis = settings.get("time_basis", "constant")
+    return settings["oracle"] if basis == "constant" else "%s+%s" % (settings["oracle"], basis)
+
+
 def describe_settings(settings):
-    return "eps %g, min area %g, %s" % (settings["eps"], settings["min_area"], settings["oracle"])
+    return "eps %g, min area %g, %s" % (settings["eps"], settings["min_area"], variant(settings))
+
+
+def jump(run):
+    """A run's temporal jump, mean over the reference frames, where it was measured."""
+    measured = run.get("temporal_jump")
+    return percent(measured["mean_rel_rms"]) if measured else "n/a"
 
 
 def speedup_cell(entry):

@@ -20,17 +20,17 @@ std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, Mode mode,
   std::vector<TradePoint> points;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Solution& s = runs[i].solution;
-    if (s.mode == mode && (oracle.empty() || s.settings.oracle == oracle))
+    if (s.mode == mode && (oracle.empty() || refinementVariant(s.settings) == oracle))
       points.push_back({s.timing.total_s, runs[i].accuracy.error.max, i});
   }
   return points;
 }
 
-// The oracles the runs of `mode` used.
+// The refinement variants (refinementVariant) the runs of `mode` used.
 std::set<std::string> oraclesOf(const std::vector<SweepRun>& runs, Mode mode) {
   std::set<std::string> oracles;
   for (const SweepRun& r : runs)
-    if (r.solution.mode == mode) oracles.insert(r.solution.settings.oracle);
+    if (r.solution.mode == mode) oracles.insert(refinementVariant(r.solution.settings));
   return oracles;
 }
 
@@ -100,6 +100,7 @@ json sweepRunToJson(const SweepRun& run) {
             {"error", run.accuracy.error},
             {"smooth_error", run.accuracy.smoothError},
             {"flicker", run.accuracy.flicker}};
+  if (run.accuracy.temporalJump) j["temporal_jump"] = *run.accuracy.temporalJump;
   if (s.settings.given) j["default_settings"] = defaultSettingKeys(s.settings);
   return j;
 }
@@ -122,6 +123,8 @@ SweepRun readRun(const JsonCursor& c, size_t frames) {
   run.accuracy.error = readDifference(c["error"], frames);
   run.accuracy.smoothError = readDifference(c["smooth_error"], frames);
   run.accuracy.flicker = readNonNegative(c["flicker"]);
+  if (const auto jump = c.find("temporal_jump"))
+    run.accuracy.temporalJump = readDifference(*jump, frames);
   return run;
 }
 
@@ -143,10 +146,16 @@ std::string runKey(const Solution& solution) {
   return std::string(modeName(solution.mode)) + " " + resultSettingsKey(solution.settings);
 }
 
+std::string refinementVariant(const SolverSettings& settings) {
+  return settings.timeBasis == TimeBasis::Constant
+             ? settings.oracle
+             : settings.oracle + "+" + timeBasisName(settings.timeBasis);
+}
+
 std::string runLabel(const Solution& solution) {
   const SolverSettings& s = solution.settings;
   return std::string(modeName(solution.mode)) + " eps " + formatNumber(s.eps.value()) + " area " +
-         formatNumber(s.minArea) + " " + s.oracle;
+         formatNumber(s.minArea) + " " + refinementVariant(s);
 }
 
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
@@ -175,11 +184,13 @@ std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
 
 json accuracyToJson(const ReferenceError& accuracy, const json& reference,
                     double evaluationSeconds) {
-  return {{"reference", reference},
-          {"error", accuracy.error},
-          {"smooth_error", accuracy.smoothError},
-          {"flicker", accuracy.flicker},
-          {"evaluation_s", evaluationSeconds}};
+  json j = {{"reference", reference},
+            {"error", accuracy.error},
+            {"smooth_error", accuracy.smoothError},
+            {"flicker", accuracy.flicker},
+            {"evaluation_s", evaluationSeconds}};
+  if (accuracy.temporalJump) j["temporal_jump"] = *accuracy.temporalJump;
+  return j;
 }
 
 ReferenceError readAccuracy(const JsonCursor& c, size_t frames) {
@@ -187,6 +198,9 @@ ReferenceError readAccuracy(const JsonCursor& c, size_t frames) {
   accuracy.error = readDifference(c["error"], frames);
   accuracy.smoothError = readDifference(c["smooth_error"], frames);
   accuracy.flicker = readNonNegative(c["flicker"]);
+  // Reports before the jumps were measured have none.
+  if (const auto jump = c.find("temporal_jump"))
+    accuracy.temporalJump = readDifference(*jump, frames);
   return accuracy;
 }
 
@@ -227,6 +241,11 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
             {"flicker",
              "RMS over consecutive reference frames of the change in the solution minus the "
              "change in the reference, relative to the reference's RMS at the two frames"},
+            {"temporal_jump",
+             "per reference frame, over the frame boundaries up to the next reference frame: "
+             "the RMS over the non-emitting grid points of the largest jump of the "
+             "reconstruction where a point's time leaf changes (frame by frame: the whole "
+             "change between frames), relative to the reference's RMS at the frame"},
             {"fronts",
              "run indices of each Pareto front of timing.total_s against "
              "error.max_rel_rms, fastest first"},

@@ -2,12 +2,15 @@
 
 from ..figures.sweeps import oracle_fronts
 from ..fronts import fronts_by_oracle
-from ..text import count, megabytes, percent, seconds, speedup_cell, table
+from ..text import count, jump, megabytes, percent, seconds, speedup_cell, table, variant
 
 INTRODUCTION = (
     "Every oracle of `strad --help` (docs/oracles.md) swept in space-time against the same "
-    "frame-by-frame runs and the same converged reference, as in section 1. The speedup "
-    "of an oracle is read off its own front (`equal_error_speedup_by_oracle`).\n\n")
+    "frame-by-frame runs and the same converged reference, as in section 1, the BF oracles "
+    "under both time bases (`+linear`: `--time-basis linear`, docs/formulation.md, section 8). "
+    "The speedup of each is read off its own front (`equal_error_speedup_by_oracle`). The "
+    "temporal jump is what pops where a point's time leaf changes (the whole change between "
+    "frames, frame by frame), relative to the reference, mean over the reference frames.\n\n")
 
 NOTE = (
     "BLOCKER-BLINK's shadow lasts frame 10 only, a reference frame: an oracle that misses "
@@ -62,10 +65,10 @@ def oracle_runs_at(sweep, settings):
 
 def oracle_row(scene, r, on_front):
     c, settings = r["counts"], r["settings"]
-    return [scene, settings["oracle"],
+    return [scene, variant(settings),
             "eps %g, min area %g" % (settings["eps"], settings["min_area"]),
             seconds(r["timing"]["total_s"]), percent(r["error"]["max_rel_rms"]),
-            percent(r["flicker"]), count(c["links"]), count(c["time_splits"]),
+            percent(r["flicker"]), jump(r), count(c["links"]), count(c["time_splits"]),
             count(c["pushdowns"]), megabytes(r["memory"]["hierarchy_bytes"]),
             "yes" if on_front else ""]
 
@@ -75,6 +78,7 @@ def same_settings_table(sweeps):
     for scene, sweep in sweeps:
         fronts = fronts_by_oracle(sweep)
         for i, r in oracle_runs_at(sweep, compared_settings(sweep)):
-            rows.append(oracle_row(scene, r, i in fronts.get(r["settings"]["oracle"], ())))
-    return table(["scene", "oracle", "settings", "time", "error, max", "flicker", "links",
+            rows.append(oracle_row(scene, r, i in fronts.get(variant(r["settings"]), ())))
+    return table(["scene", "oracle", "settings", "time", "error, max", "flicker",
+                  "temporal jump", "links",
                   "time splits", "pushdowns", "elements + links", "on its front"], rows)

@@ -4,7 +4,7 @@ from ..figures.sweeps import pareto
 from ..fronts import pooled_front
 from ..paper import PAPER
 from ..reports import load_reference
-from ..text import (count, describe_settings, mode_name, oracle_of, percent, seconds,
+from ..text import (count, describe_settings, jump, mode_name, oracle_of, percent, seconds,
                     speedup_cell, table)
 
 INTRODUCTION = (
@@ -87,9 +87,11 @@ def defaults_table(sweeps):
             rows.append([scene.upper(), mode_name(mode), seconds(r["timing"]["total_s"]),
                          percent(r["error"]["mean_rel_rms"]), percent(r["error"]["p95_rel_rms"]),
                          percent(r["error"]["max_rel_rms"]),
-                         percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"])])
+                         percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"]),
+                         jump(r)])
     return table(["scene", "mode (default settings)", "time", "error, mean",
-                  "error, p95", "error, max", "smooth error, max", "flicker"], rows)
+                  "error, p95", "error, max", "smooth error, max", "flicker", "temporal jump"],
+                 rows)
 
 
 def reference_cells(reference):
@@ -133,6 +135,7 @@ def runs_table(sweeps):
             rows.append([scene.upper(), r["mode"], describe_settings(r["settings"]),
                          seconds(r["timing"]["total_s"]), percent(r["error"]["max_rel_rms"]),
                          percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"]),
-                         count(r["counts"]["elements"]), "yes" if i in fronts[r["mode"]] else ""])
+                         jump(r), count(r["counts"]["elements"]),
+                         "yes" if i in fronts[r["mode"]] else ""])
     return table(["scene", "mode", "settings", "time", "error, max", "smooth error, max",
-                  "flicker", "elements", "on the front"], rows)
+                  "flicker", "temporal jump", "elements", "on the front"], rows)
