@@ -63,3 +63,10 @@ TEST_CASE("space-time, a moving blocker's report is the same at 1, 2 and 8 threa
   CHECK(one["counts"]["reused_samples"].get<double>() > 0);
   CHECK(one["memory"]["sample_memo_bytes"].get<double>() > 0);
 }
+
+TEST_CASE("space-time under the linear time basis, the report is the same at 1, 2 and 8 threads",
+          "[determinism][cli]") {
+  const json one = checkSameAtAnyThreadCount("--mode spacetime --time-basis linear");
+  CHECK(one["settings"]["time_basis"] == "linear");
+  CHECK(one["counts"]["time_splits"].get<double>() > 0);
+}

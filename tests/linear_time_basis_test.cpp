@@ -9,6 +9,7 @@
 #include "solver/hr/linear_solve.h"
 #include "solver/hr/oracle.h"
 #include "solver/scene/scene_builder.h"
+#include "tests/closed_forms.h"
 #include "tests/support.h"
 
 using namespace strad;
@@ -85,6 +86,41 @@ TEST_CASE("linear light over a link's frames is exact with one time element", "[
   const std::vector<double> mean = constant.receiverAfterOneStep();
   CHECK(mean[0] == Approx(0.5 * 2.0 * g0).epsilon(1e-6));
   CHECK(std::abs(mean[0] - b[0]) == Approx(0.5 * 2.0 * g1 * c).epsilon(1e-4));
+}
+
+TEST_CASE("a receiver drifting away needs fewer time splits under linear, and is exact",
+          "[linear-basis]") {
+  // Two unit squares facing each other, the receiver moving from 1 m to 1.2 m away over 16
+  // frames: its light, rho E F(d), changes almost linearly. The emitter is black (E = 2), the
+  // receiver's reflectance 0.5, so its mean radiosity is F(d_k) (Gross et al.) at frame k.
+  SceneBuilder b("drifting-squares", 16, 1.0);
+  const uint32_t emitter = b.material("emitter", 0.0, 2.0), receiver = b.material("receiver", 0.5);
+  b.object("emitter").quad(emitter, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0});
+  Keyframe from, to;
+  to.time = 1.0;
+  to.pose.translation = Vec3(0.0, 0.2, 0.0);
+  b.object("receiver", Motion({from, to}))
+      .quad(receiver, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}, {0, 1, 0});
+  const Scene scene = b.build();
+  uint64_t splits[2];
+  for (TimeBasis basis : {TimeBasis::Constant, TimeBasis::Linear}) {
+    SolverSettings settings;
+    settings.timeBasis = basis;
+    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+    splits[int(basis)] = st.counts.timeSplits;
+    if (basis == TimeBasis::Constant) continue;
+    // The threshold lets a link miss eps x E x (1 - rho) = 0.0005 of the receiver's radiosity,
+    // which comes back at most 1 / (1 - rho) = 2 times: 0.001, 0.6 % of F at 1.19 m. The
+    // line's curvature error and the form factor's estimate share that, within 1 %.
+    for (int k = 0; k < st.frames; ++k) {
+      const double d = 1.0 + 0.2 * k / 16;
+      INFO("frame " << k << ", " << d << " m apart");
+      CHECK(st.objects[1].perFrame[k].x ==
+            Approx(test::parallelRectangles(0, 1, 0, 1, 0, 1, 0, 1, d)).epsilon(0.01));
+    }
+  }
+  INFO("time splits: constant " << splits[0] << ", linear " << splits[1]);
+  CHECK(splits[1] * 2 < splits[0]);
 }
 
 TEST_CASE("light over part of a receiver's frames is projected onto its line", "[linear-basis]") {

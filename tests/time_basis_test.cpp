@@ -3,6 +3,7 @@
 // projection of lines (the push-pull round trip), and the fit of form factor samples.
 #include "solver/hr/time_basis.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
 
@@ -122,6 +123,26 @@ TEST_CASE("push then pull keeps a line, and pull keeps the frame sums", "[time-b
   }
   CHECK(psum == Approx(sum).epsilon(1e-6));
   CHECK(pweighted == Approx(weighted).epsilon(1e-6));
+}
+
+TEST_CASE("a set of known frames has the frame sums of its frames", "[time-basis]") {
+  const std::vector<std::vector<int>> excluded = {{}, {3}, {3, 4, 9}, {20, 21}, {3, 21}};
+  for (const std::vector<int>& out : excluded) {
+    const FitFrames f = FitFrames::allBut(3, 22, out);
+    double weight = 0, sumK = 0, sumKK = 0;
+    int first = -1, last = -1;
+    for (int k = 3; k < 22; ++k) {
+      if (std::find(out.begin(), out.end(), k) != out.end()) continue;
+      weight += 1, sumK += k, sumKK += k * k;
+      if (first < 0) first = k;
+      last = k;
+    }
+    CHECK(f.weight == weight);
+    CHECK(f.sumK == sumK);
+    CHECK(f.sumKK == sumKK);
+    CHECK(f.first == first);
+    CHECK(f.last == last);
+  }
 }
 
 TEST_CASE("the fit is exact on a line and sees what a line cannot hold", "[time-basis]") {

@@ -6,19 +6,15 @@
 namespace strad {
 
 FitFrames FitFrames::allBut(int begin, int end, const std::vector<int>& excluded) {
-  FitFrames f;
-  size_t next = 0;
-  bool any = false;
-  for (int k = begin; k < end; ++k) {
-    if (next < excluded.size() && excluded[next] == k) {
-      ++next;
-      continue;
-    }
-    f.weight += 1, f.sumK += k, f.sumKK += double(k) * k;
-    if (!any) f.first = k;
-    f.last = k;
-    any = true;
-  }
+  // The range's sums in closed form, less the excluded frames'.
+  const double n = end - begin, first = begin, last = end - 1;
+  FitFrames f{n, n * (first + last) / 2,
+              (last * (last + 1) * (2 * last + 1) - (first - 1) * first * (2 * first - 1)) / 6,
+              begin, end - 1};
+  for (int k : excluded) f.weight -= 1, f.sumK -= k, f.sumKK -= double(k) * k;
+  // The first and last frames not excluded (excluded is sorted).
+  for (auto it = excluded.begin(); it != excluded.end() && *it == f.first; ++it) ++f.first;
+  for (auto it = excluded.rbegin(); it != excluded.rend() && *it == f.last; ++it) --f.last;
   return f;
 }
 
