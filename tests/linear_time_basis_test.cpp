@@ -1,7 +1,8 @@
 // The linear time basis in the solver against its equivalences (docs/formulation.md 8.7): a
 // link whose light is linear over its frames is exact with one time element (by hand, through
-// gather and push-pull); one-frame leaves give frame by frame; a static scene gives the static
-// solution with no time split; both furnaces and energy balance hold at every frame.
+// gather and push-pull); frame by frame is the constant basis's; the moving-block furnace holds
+// at every frame (one-frame leaves, the static room and energy balance under both bases:
+// tests/space_time_test.cpp).
 #include <catch2/catch.hpp>
 
 #include "baseline/frame_by_frame.h"
@@ -150,40 +151,13 @@ TEST_CASE("light over part of a receiver's frames is projected onto its line", "
   }
 }
 
-TEST_CASE("linear, split to one-frame leaves, is frame by frame", "[linear-basis]") {
+TEST_CASE("frame by frame under linear is the constant basis's to the bit", "[linear-basis]") {
+  // One-frame hierarchies have no slopes to hold (one-frame leaves in space-time under both
+  // bases: tests/space_time_test.cpp).
   const Scene scene = test::analyticScene("blocker-crossing");
-  SolverSettings settings = linearSettings();
-  settings.tolerance = 1e-9;
-  const SolveSetup setup(scene, settings);
-  const Solution frames = solveFrameByFrame(setup);
-  HierarchicalSolver spacetime(setup.placement(), setup.oracle(),
-                               setup.settings(Mode::FrameByFrame), {0, setup.frames()});
-  spacetime.splitToOneFrameLeaves();
-  spacetime.solve();
-  for (int k = 0; k < setup.frames(); ++k) {
-    const std::vector<Rgb> b = spacetime.objectRadiosity(k);
-    for (size_t o = 0; o < b.size(); ++o) {
-      INFO(frames.objects[o].name << " at frame " << k);
-      const double scale = std::max(1e-30, double(maxAbs(frames.objects[o].perFrame[k])));
-      CHECK(double(maxAbs(frames.objects[o].perFrame[k] - b[o])) / scale < 1e-6);
-    }
-  }
-  // Frame by frame has no slopes to hold: it is the constant basis's to the bit.
-  SolverSettings constant = settings;
-  constant.timeBasis = TimeBasis::Constant;
-  const Solution same = solveFrameByFrame(SolveSetup(scene, constant));
-  CHECK(largestRelativeDifference(frames, same) == 0.0);
-}
-
-TEST_CASE("linear: nothing moves, no time split, and the static solution", "[linear-basis]") {
-  const Scene scene = test::analyticScene("static-room");
-  const SolveSetup setup(scene, linearSettings());
-  const Solution frames = solveFrameByFrame(setup);
-  const Solution spacetime = solveSpaceTime(setup);
-  CHECK(spacetime.counts.timeSplits == 0);
-  CHECK(spacetime.counts.pushdowns == 0);
-  CHECK(largestRelativeDifference(frames, spacetime) < 1e-9);
-  CHECK(spacetime.counts.links == frames.counts.links / uint64_t(scene.animation.frames));
+  const Solution linear = solveFrameByFrame(SolveSetup(scene, linearSettings()));
+  const Solution constant = solveFrameByFrame(SolveSetup(scene, SolverSettings{}));
+  CHECK(largestRelativeDifference(linear, constant) == 0.0);
 }
 
 TEST_CASE("linear: the moving-block furnace gives E / (1 - rho) at every frame", "[linear-basis]") {
@@ -200,37 +174,6 @@ TEST_CASE("linear: the moving-block furnace gives E / (1 - rho) at every frame",
         INFO(oracle << ": " << o.name << " frame " << k);
         CHECK(o.perFrame[k].x == Approx(2.0).epsilon(0.02));
       }
-  }
-}
-
-TEST_CASE("linear: energy balances at every frame of a moving scene", "[linear-basis]") {
-  SceneBuilder b("moving-room", 8, 1.0);
-  const uint32_t wall = b.material("wall", 0.6), crate = b.material("crate", 0.4),
-                 lamp = b.material("lamp", 0.2, 10.0);
-  b.object("room").box(wall, {0, 0, 0}, {4, 3, 4}, true);
-  b.object("lamp").box(lamp, {1.5, 2.5, 1.5}, {2.5, 2.6, 2.5}, false);
-  Keyframe from, to;
-  from.pose.translation = Vec3(0.5, 0.0, 0.5);
-  to.time = 1.0;
-  to.pose.translation = Vec3(2.5, 0.0, 2.5);
-  b.object("crate", Motion({from, to})).box(crate, {0, 0.3, 0}, {1, 1.3, 1}, false);
-  const Scene scene = b.build();
-  for (const char* oracle : {"bf", "bf-overlay"}) {
-    SolverSettings settings = linearSettings();
-    settings.oracle = oracle;
-    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
-    CHECK(st.counts.timeSplits > 0);
-    for (int k = 0; k < st.frames; ++k) {
-      double received = 0, leaving = 0;
-      for (size_t o = 0; o < scene.objects.size(); ++o) {
-        const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
-        const double bk = st.objects[o].perFrame[k].x;
-        received += st.objects[o].area * (bk - m.emission.x) / m.reflectance.x;
-        leaving += st.objects[o].area * bk;
-      }
-      INFO(oracle << " frame " << k);
-      CHECK(received == Approx(leaving).epsilon(0.02));
-    }
   }
 }
 

@@ -1,7 +1,7 @@
 // The space-time mode against its equivalences (docs/formulation.md): split to one-frame leaves
-// it is the frame-by-frame solution; with nothing moving it is the static solution; a transient
-// blocker splits time around its frames only; the moving-block furnace and energy balance hold
-// at every frame.
+// it is the frame-by-frame solution, with nothing moving the static solution, and energy balances
+// at every frame (each under both time bases); a transient blocker splits time around its frames
+// only; the moving-block furnace holds at every frame.
 #include "baseline/space_time.h"
 
 #include <catch2/catch.hpp>
@@ -34,36 +34,45 @@ double largestDifference(const Solution& a, const Solution& b) {
 
 TEST_CASE("split to one-frame leaves, space-time is frame by frame", "[spacetime]") {
   const Scene scene = test::analyticScene("blocker-crossing");
-  SolverSettings settings;
-  settings.tolerance = 1e-9;
-  const SolveSetup setup(scene, settings);
-  const Solution frames = solveFrameByFrame(setup);
-  HierarchicalSolver spacetime(setup.placement(), setup.oracle(),
-                               setup.settings(Mode::FrameByFrame), {0, setup.frames()});
-  spacetime.splitToOneFrameLeaves();
-  spacetime.solve();
-  for (int k = 0; k < setup.frames(); ++k) {
-    const std::vector<Rgb> b = spacetime.objectRadiosity(k);
-    for (size_t o = 0; o < b.size(); ++o) {
-      INFO(frames.objects[o].name << " at frame " << k);
-      CHECK(relativeDifference(frames.objects[o].perFrame[k], b[o]) < 1e-6);
+  // Under both time bases (docs/formulation.md 6(a) and 8.7, L1).
+  for (TimeBasis basis : {TimeBasis::Constant, TimeBasis::Linear}) {
+    SolverSettings settings;
+    settings.tolerance = 1e-9;
+    settings.timeBasis = basis;
+    const SolveSetup setup(scene, settings);
+    const Solution frames = solveFrameByFrame(setup);
+    HierarchicalSolver spacetime(setup.placement(), setup.oracle(),
+                                 setup.settings(Mode::FrameByFrame), {0, setup.frames()});
+    spacetime.splitToOneFrameLeaves();
+    spacetime.solve();
+    for (int k = 0; k < setup.frames(); ++k) {
+      const std::vector<Rgb> b = spacetime.objectRadiosity(k);
+      for (size_t o = 0; o < b.size(); ++o) {
+        INFO(timeBasisName(basis) << ": " << frames.objects[o].name << " at frame " << k);
+        CHECK(relativeDifference(frames.objects[o].perFrame[k], b[o]) < 1e-6);
+      }
     }
+    CHECK(spacetime.counts().timeSplits ==
+          uint64_t(scene.faces.size()) * (scene.animation.frames - 1));
   }
-  CHECK(spacetime.counts().timeSplits ==
-        uint64_t(scene.faces.size()) * (scene.animation.frames - 1));
 }
 
 TEST_CASE("nothing moves: no time split, and the static solution", "[spacetime]") {
   const Scene scene = test::analyticScene("static-room");
-  const SolveSetup setup(scene, SolverSettings{});
-  const Solution frames = solveFrameByFrame(setup);
-  const Solution spacetime = solveSpaceTime(setup);
-  CHECK(spacetime.counts.timeSplits == 0);
-  CHECK(spacetime.counts.pushdowns == 0);
-  CHECK(largestDifference(frames, spacetime) < 1e-9);
-  // What does not move costs what a single frame costs.
-  CHECK(spacetime.counts.links == frames.counts.links / uint64_t(scene.animation.frames));
-  CHECK(spacetime.counts.elements == frames.counts.elements / uint64_t(scene.animation.frames));
+  for (TimeBasis basis : {TimeBasis::Constant, TimeBasis::Linear}) {
+    INFO(timeBasisName(basis));
+    SolverSettings settings;
+    settings.timeBasis = basis;
+    const SolveSetup setup(scene, settings);
+    const Solution frames = solveFrameByFrame(setup);
+    const Solution spacetime = solveSpaceTime(setup);
+    CHECK(spacetime.counts.timeSplits == 0);
+    CHECK(spacetime.counts.pushdowns == 0);
+    CHECK(largestDifference(frames, spacetime) < 1e-9);
+    // What does not move costs what a single frame costs.
+    CHECK(spacetime.counts.links == frames.counts.links / uint64_t(scene.animation.frames));
+    CHECK(spacetime.counts.elements == frames.counts.elements / uint64_t(scene.animation.frames));
+  }
 }
 
 TEST_CASE("a transient blocker splits time around its frames only", "[spacetime]") {
@@ -142,22 +151,25 @@ TEST_CASE("energy balance at every frame of a moving scene", "[spacetime]") {
   // Floating clear of the floor: faces a centimetre apart would test the quadrature instead.
   b.object("crate", Motion({from, to})).box(crate, {0, 0.3, 0}, {1, 1.3, 1}, false);
   const Scene scene = b.build();
-  // Both policies for competing subdivisions: an overlay's light must land on the partition.
-  for (const char* oracle : {"bf", "bf-overlay"}) {
-    SolverSettings settings;
-    settings.oracle = oracle;
-    const Solution st = solveSpaceTime(SolveSetup(scene, settings));
-    if (settings.oracle == "bf-overlay") CHECK(st.counts.overlaySplits > 0);
-    for (int k = 0; k < st.frames; ++k) {
-      double received = 0, leaving = 0;
-      for (size_t o = 0; o < scene.objects.size(); ++o) {
-        const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
-        const double b = st.objects[o].perFrame[k].x;
-        received += st.objects[o].area * (b - m.emission.x) / m.reflectance.x;
-        leaving += st.objects[o].area * b;
+  // Both policies for competing subdivisions: an overlay's light must land on the partition;
+  // and both time bases (docs/formulation.md 8.7, L6).
+  for (const char* oracle : {"bf", "bf-overlay"})
+    for (TimeBasis basis : {TimeBasis::Constant, TimeBasis::Linear}) {
+      SolverSettings settings;
+      settings.oracle = oracle;
+      settings.timeBasis = basis;
+      const Solution st = solveSpaceTime(SolveSetup(scene, settings));
+      if (settings.oracle == "bf-overlay") CHECK(st.counts.overlaySplits > 0);
+      for (int k = 0; k < st.frames; ++k) {
+        double received = 0, leaving = 0;
+        for (size_t o = 0; o < scene.objects.size(); ++o) {
+          const Material& m = scene.materials[scene.faces[scene.objects[o].firstFace].material];
+          const double b = st.objects[o].perFrame[k].x;
+          received += st.objects[o].area * (b - m.emission.x) / m.reflectance.x;
+          leaving += st.objects[o].area * b;
+        }
+        INFO(oracle << " " << timeBasisName(basis) << " frame " << k);
+        CHECK(received == Approx(leaving).epsilon(0.02));
       }
-      INFO(oracle << " frame " << k);
-      CHECK(received == Approx(leaving).epsilon(0.02));
     }
-  }
 }
