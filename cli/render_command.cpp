@@ -1,5 +1,6 @@
 // strad render SCENE --mode static|spacetime|--side-by-side --frame K[,K...] --out FILE.png
-//   [--smooth] [--width W --height H] [--exposure X] [--difference-scale X] [settings]: the
+//   [--smooth] [--continuous-time] [--width W --height H] [--exposure X] [--difference-scale X]
+//   [settings]: the
 // solution at frame K seen from the scene's camera, written as an 8-bit sRGB PNG; with
 // --side-by-side, both modes' renderings and their difference in one image (the paper's Fig. 4).
 // Several frames share one solve, which matters for space-time: it solves the whole animation.
@@ -92,6 +93,11 @@ int runRenderCommand(const Arguments& arguments) {
                         "interpolate the radiosity between elements instead of showing each "
                         "element's constant value",
                         &render.smooth);
+  commandLine.addSwitch("--continuous-time",
+                        "blend each time leaf into its neighbours at its ends, so that an "
+                        "animation does not step where a point's time leaf changes (the "
+                        "solution's own values, which errors are measured on, step there)",
+                        &render.continuousTime);
   const std::string sideRange = "1 to " + std::to_string(kMaxImageSide);
   commandLine.addOption(
       "--width", "W",

@@ -363,3 +363,20 @@ TEST_CASE("strad render --side-by-side: static | spacetime | difference, several
   CHECK(render("--side-by-side --mode static --frame 0 --out '" + pattern + "'") == 2);
   CHECK(render("--side-by-side --frame 0,1 --out '" + (dir / "one.png").string() + "'") == 2);
 }
+
+TEST_CASE("strad render --continuous-time: frame by frame unchanged, space-time rendered",
+          "[render]") {
+  const test::TempDir dir, logs;
+  const std::string scene = "'" + test::sceneFile("analytic/blocker-crossing.json") +
+                            "' --width 16 --height 12 --eps 0.05 --threads 1 --frame 9 ";
+  const auto render = [&](const std::string& arguments, const std::string& name) {
+    const std::string out = (dir / name).string();
+    REQUIRE(test::runStrad("render " + scene + arguments + " --out '" + out + "'", logs).exitCode ==
+            0);
+    return readPng(out);
+  };
+  // Each frame's hierarchy holds one frame: no neighbouring leaf in time to blend with.
+  CHECK(render("--mode static --continuous-time", "a.png").rgb ==
+        render("--mode static", "b.png").rgb);
+  CHECK(render("--mode spacetime --continuous-time", "c.png").width == 16);
+}

@@ -77,8 +77,33 @@ LeafAt RadiosityLookup::leafAt(uint32_t face, const Vec2& uv, int frame) const {
   return leaf;
 }
 
+Rgb RadiosityLookup::valueAt(uint32_t leaf, uint32_t face, const Vec2& uv, int frame) const {
+  const Hierarchy& h = *hierarchy_;
+  if (time_ == TimeReading::Leaves) return h.radiosityAt(leaf, frame);
+  // Each end's jump to the neighbouring leaf, half a frame past the end, is shared halfway:
+  // its half is added at the end, fading to nothing at the leaf's centre.
+  const FrameSpan span = h[leaf].frames();
+  const auto line = [&h](uint32_t e, double t) {
+    return glm::dvec3(h[e].radiosity) + (t - h[e].frames().centre()) * glm::dvec3(h.slope(e));
+  };
+  const double half = 0.5 * span.count();
+  glm::dvec3 value = line(leaf, frame);
+  const FrameWindow window = h.window();
+  if (span.begin > window.begin) {
+    const double t = span.begin - 0.5, fade = 1 - (frame - t) / half;
+    const uint32_t before = leafAt(face, uv, span.begin - 1).element;
+    if (fade > 0) value += fade * 0.5 * (line(before, t) - line(leaf, t));
+  }
+  if (span.end < window.end) {
+    const double t = span.end - 0.5, fade = 1 - (t - frame) / half;
+    const uint32_t after = leafAt(face, uv, span.end).element;
+    if (fade > 0) value += fade * 0.5 * (line(after, t) - line(leaf, t));
+  }
+  return glm::max(Rgb(value), Rgb(0.0f));
+}
+
 Rgb RadiosityLookup::radiosity(uint32_t face, const Vec2& uv, int frame) const {
-  return hierarchy_->radiosityAt(leafAt(face, uv, frame).element, frame);
+  return valueAt(leafAt(face, uv, frame).element, face, uv, frame);
 }
 
 Rgb RadiosityLookup::cornerRadiosity(uint32_t face, const Vec2& corner, int frame) const {
@@ -99,7 +124,7 @@ Rgb RadiosityLookup::cornerRadiosity(uint32_t face, const Vec2& corner, int fram
     if (std::find(seen, seen + seenCount, leaf.element) != seen + seenCount) continue;
     seen[seenCount++] = leaf.element;
     const double area = h.areaOf(face, leaf.domain);
-    sum += area * glm::dvec3(h.radiosityAt(leaf.element, frame));
+    sum += area * glm::dvec3(valueAt(leaf.element, face, probe, frame));
     weight += area;
   }
   if (weight > 0) return Rgb(sum / weight);

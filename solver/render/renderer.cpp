@@ -11,7 +11,8 @@ Image renderRadiosity(const Hierarchy& hierarchy, const Camera& camera, int fram
                       const RenderSettings& settings) {
   const PinholeCamera pinhole(camera, settings.width, settings.height);
   const RayCaster caster(hierarchy.placement(), frame);
-  const RadiosityLookup lookup(hierarchy);
+  const RadiosityLookup lookup(
+      hierarchy, settings.continuousTime ? TimeReading::Continuous : TimeReading::Leaves);
   Image image(settings.width, settings.height);
   // Every pixel is computed alone: rows in any order give the same image.
   parallelFor(

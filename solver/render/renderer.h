@@ -14,6 +14,8 @@ struct RenderSettings {
   // Interpolated between elements (RadiosityLookup::smoothRadiosity) instead of constant per
   // element, the solution as computed.
   bool smooth = false;
+  // Continuous in time across time leaves (TimeReading::Continuous) instead of each leaf's own.
+  bool continuousTime = false;
 };
 
 // `frame` must lie in the hierarchy's window. Deterministic whatever the thread count.
