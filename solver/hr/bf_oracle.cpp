@@ -17,6 +17,11 @@ namespace {
 constexpr int kMovingFramesPerSample = 8;
 // Shadow ray end points are lifted this fraction of the ray's length off their surfaces.
 constexpr double kSurfaceLift = 1e-4;
+// A line's largest miss over all the frames, against its largest residual at the samples: up
+// to 1.7x for a step, 1.25x for a parabola (docs/formulation.md 8.10). 2 bounds both, and puts
+// the linear basis on the constant one's footing, whose range is up to twice its own largest
+// residual about the mean.
+constexpr double kResidualToMiss = 2.0;
 
 uint64_t keySeed(const ElementKey& k) {
   uint64_t h = hashCombine(k.face, k.level);
@@ -316,7 +321,7 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
     line = fit.fit(shared.centre());
     total.formFactor = overlap * line.atCentre / r.frameCount();
     total.formFactorSlope = line.slope;
-    total.timeError = fit.largestResidual(line, shared.centre());
+    total.timeError = kResidualToMiss * fit.largestResidual(line, shared.centre());
   }
   // Bounded by motion volumes: where one may enter the link's shaft, a blocker could take all
   // of the unoccluded form factor at frames no sample saw, beside the spread over space. The
