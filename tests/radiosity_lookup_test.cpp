@@ -36,7 +36,7 @@ struct TwoTimeLeaves {
 
 }  // namespace
 
-TEST_CASE("leaves read their own values; the continuous reading ramps across the boundary",
+TEST_CASE("leaves read their own values, and the continuous reading ramps across the boundary",
           "[lookup]") {
   const TwoTimeLeaves leaves(TimeBasis::Constant);
   CHECK(leaves.read(TimeReading::Leaves) == std::vector<float>{1, 1, 1, 1, 3, 3, 3, 3});
