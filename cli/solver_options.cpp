@@ -27,10 +27,7 @@ std::string epsHelp() {
 }
 
 std::string oracleNames() {
-  std::string oracles;
-  for (const std::string& name : knownOracleNames())
-    oracles += (oracles.empty() ? "" : ", ") + name;
-  return oracles;
+  return commaList(knownOracleNames());
 }
 
 void addSolverOptions(CommandLine& commandLine, SolverSettings* settings) {

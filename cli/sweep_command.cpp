@@ -171,7 +171,8 @@ int runSweepCommand(const Arguments& arguments) {
                           plan.oracles = parseDistinctList("--oracle", v, oracle, itself);
                         });
   commandLine.addOption("--time-basis", "LIST",
-                        "time bases to sweep, among constant, linear, each once (default " +
+                        "time bases to sweep, among " + commaList(timeBasisNames()) +
+                            ", each once (default " +
                             std::string(timeBasisName(SolverSettings{}.timeBasis)) + ")",
                         [&](const std::string& v) {
                           plan.timeBases = parseDistinctList(

@@ -83,21 +83,18 @@ Rgb RadiosityLookup::valueAt(uint32_t leaf, uint32_t face, const Vec2& uv, int f
   // Each end's jump to the neighbouring leaf, half a frame past the end, is shared halfway:
   // its half is added at the end, fading to nothing at the leaf's centre.
   const FrameSpan span = h[leaf].frames();
-  const auto line = [&h](uint32_t e, double t) {
-    return glm::dvec3(h[e].radiosity) + (t - h[e].frames().centre()) * glm::dvec3(h.slope(e));
-  };
   const double half = 0.5 * span.count();
-  glm::dvec3 value = line(leaf, frame);
+  glm::dvec3 value = h.lineAt(leaf, frame);
   const FrameWindow window = h.window();
   if (span.begin > window.begin) {
     const double t = span.begin - 0.5, fade = 1 - (frame - t) / half;
     const uint32_t before = leafAt(face, uv, span.begin - 1).element;
-    if (fade > 0) value += fade * 0.5 * (line(before, t) - line(leaf, t));
+    if (fade > 0) value += fade * 0.5 * (h.lineAt(before, t) - h.lineAt(leaf, t));
   }
   if (span.end < window.end) {
     const double t = span.end - 0.5, fade = 1 - (t - frame) / half;
     const uint32_t after = leafAt(face, uv, span.end).element;
-    if (fade > 0) value += fade * 0.5 * (line(after, t) - line(leaf, t));
+    if (fade > 0) value += fade * 0.5 * (h.lineAt(after, t) - h.lineAt(leaf, t));
   }
   return glm::max(Rgb(value), Rgb(0.0f));
 }

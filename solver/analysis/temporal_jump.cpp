@@ -8,15 +8,6 @@
 
 namespace strad {
 
-namespace {
-
-// The element's line at a time between frames (unclamped: the jump is between the two lines).
-glm::dvec3 lineAt(const Hierarchy& h, uint32_t e, double time) {
-  return glm::dvec3(h[e].radiosity) + (time - h[e].frames().centre()) * glm::dvec3(h.slope(e));
-}
-
-}  // namespace
-
 TemporalJumps::TemporalJumps(const EvaluationGrid& grid, std::vector<int> referenceFrames)
     : grid_(&grid),
       frames_(std::move(referenceFrames)),
@@ -49,7 +40,7 @@ void TemporalJumps::observe(const Hierarchy& hierarchy, FrameWindow window) {
       const uint32_t before = lookup.leafAt(points[i].face, points[i].uv, m - 1).element;
       const uint32_t after = lookup.leafAt(points[i].face, points[i].uv, m).element;
       if (before != after)
-        note(m, i, lineAt(hierarchy, after, m - 0.5) - lineAt(hierarchy, before, m - 0.5));
+        note(m, i, hierarchy.lineAt(after, m - 0.5) - hierarchy.lineAt(before, m - 0.5));
     }
   last_ = window.count() == 1 && !first.empty() ? std::move(first)
                                                 : grid_->sample(hierarchy, window.end - 1);

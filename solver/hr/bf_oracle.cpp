@@ -293,7 +293,8 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
     hi = std::max(hi, e.formFactor);
     unoccluded = std::max(unoccluded, e.unoccluded);
     ++samples;
-    fit.add(e.formFactor, frames);
+    // Only a line needs the samples kept.
+    if (linearTime_) fit.add(e.formFactor, frames);
   };
   const int overlap = end - begin;
   // One shared frame (the frame-by-frame baseline's every link) needs no sampling in time.
@@ -307,7 +308,7 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
       lo = 1, hi = 0, sum = 0, samples = 0;
       fit.clear();
       const FitFrames away = forEachFacingFrame(pair, begin, end, sample);
-      fit.add(0.0, away);
+      if (linearTime_) fit.add(0.0, away);
       if (samples > 0 && samples < overlap) lo = 0;  // the pair faces away at some frame
     }
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/hr/element.h"
+#include "solver/hr/radiosity_line.h"
 #include "solver/scene/placement.h"
 
 namespace strad {
@@ -52,6 +53,17 @@ class Hierarchy {
   bool hasSlopes() const { return basis_ == TimeBasis::Linear; }
   Rgb slope(uint32_t e) const { return hasSlopes() ? slopes_[e] : Rgb(0.0f); }
   void setSlope(uint32_t e, const Rgb& slope) { slopes_[e] = slope; }
+  RadiosityLine line(uint32_t e) const { return {elements_[e].radiosity, slope(e)}; }
+  // Sets the mean, and the slope where the hierarchy holds slopes.
+  void setLine(uint32_t e, const RadiosityLine& line) {
+    elements_[e].radiosity = line.mean;
+    if (hasSlopes()) slopes_[e] = line.slope;
+  }
+  // The line at any time, frames apart included, unclamped: where two lines meet or jump.
+  glm::dvec3 lineAt(uint32_t e, double time) const {
+    return glm::dvec3(elements_[e].radiosity) +
+           (time - elements_[e].frames().centre()) * glm::dvec3(slope(e));
+  }
   // The radiosity at a frame of the element's range: mean + slope (frame - centre), and never
   // below 0.
   Rgb radiosityAt(uint32_t e, int frame) const;

@@ -44,16 +44,6 @@ void LinearSolve::gather() {
               [&](size_t e) { hierarchy[uint32_t(e)].gathered = Rgb(gatherSums_[e]); });
 }
 
-RadiosityLine LinearSolve::lineOf(uint32_t e) const {
-  return {state_.hierarchy[e].radiosity, state_.hierarchy.slope(e)};
-}
-
-void LinearSolve::setLine(uint32_t e, const RadiosityLine& line) {
-  Hierarchy& hierarchy = state_.hierarchy;
-  hierarchy[e].radiosity = line.mean;
-  if (hierarchy.hasSlopes()) hierarchy.setSlope(e, line.slope);
-}
-
 RadiosityLine LinearSolve::parentLine(uint32_t e, uint32_t face, const ParamPolygon& domain,
                                       const RadiosityLine* children) const {
   const Hierarchy& hierarchy = state_.hierarchy;
@@ -92,11 +82,11 @@ RadiosityLine LinearSolve::pushPull(uint32_t e, uint32_t face, const ParamPolygo
     b.mean = emit ? Rgb(state_.emission[face]) + total.mean : total.mean;
     if (el.frameCount() > 1) b.slope = total.slope;
     const double change = hierarchy.hasSlopes()
-                              ? lineDeviation(b, el.frames(), lineOf(e), el.frames())
+                              ? lineDeviation(b, el.frames(), hierarchy.line(e), el.frames())
                               : double(maxAbs(b.mean - el.radiosity));
     maxChange = std::max(maxChange, change);
     state_.radiositySpread[e] = 0.0f;
-    setLine(e, b);
+    hierarchy.setLine(e, b);
     return b;
   }
   RadiosityLine children[4];
@@ -121,7 +111,7 @@ RadiosityLine LinearSolve::pushPull(uint32_t e, uint32_t face, const ParamPolygo
     spread = std::max(spread, stray + state_.radiositySpread[child]);
   }
   state_.radiositySpread[e] = spread;
-  setLine(e, b);
+  hierarchy.setLine(e, b);
   return b;
 }
 
@@ -145,14 +135,15 @@ double LinearSolve::pushPull(bool emit) {
 }
 
 RadiosityLine LinearSolve::pull(uint32_t e, uint32_t face, const ParamPolygon& domain) {
-  const Element& el = state_.hierarchy[e];
-  if (el.isLeaf()) return lineOf(e);
+  Hierarchy& hierarchy = state_.hierarchy;
+  const Element& el = hierarchy[e];
+  if (el.isLeaf()) return hierarchy.line(e);
   RadiosityLine children[4];
   for (int c = 0; c < childCount(el.split); ++c)
     children[c] =
         pull(el.firstChild + c, face, el.split == Split::Space ? domain.spaceChild(c) : domain);
   const RadiosityLine b = parentLine(e, face, domain, children);
-  setLine(e, b);
+  hierarchy.setLine(e, b);
   return b;
 }
 

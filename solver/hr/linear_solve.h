@@ -55,10 +55,8 @@ class LinearSolve {
   double toleranceTarget(double largest) const;
   RadiosityLine pushPull(uint32_t e, uint32_t face, const ParamPolygon& domain,
                          const RadiosityLine& down, bool emit, double& maxChange);
-  // The element's line, set from or pulled up from its children's (space: area-weighted;
-  // time: TimeProjection).
-  RadiosityLine lineOf(uint32_t e) const;
-  void setLine(uint32_t e, const RadiosityLine& line);
+  // The element's line pulled up from its children's (space: area-weighted; time:
+  // TimeProjection).
   RadiosityLine parentLine(uint32_t e, uint32_t face, const ParamPolygon& domain,
                            const RadiosityLine* children) const;
   // Leaves' radiosities to and from GMRES's vectors, and the pull of leaves to their parents.

@@ -4,6 +4,7 @@
 #include "solver/hr/bounded_oracle.h"
 #include "solver/hr/receiver_oracle.h"
 #include "solver/util/error.h"
+#include "solver/util/format.h"
 
 namespace strad {
 
@@ -74,9 +75,8 @@ std::unique_ptr<Oracle> makeOracle(const std::string& name, const Visibility& vi
                                    const SolverSettings& settings) {
   for (const OracleEntry& entry : oracleRegistry())
     if (entry.name == name) return entry.make(visibility, settings);
-  std::string known;
-  for (const std::string& n : knownOracleNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("--oracle", "unknown oracle '" + name + "' (known: " + known + ")");
+  throw InputError("--oracle",
+                   "unknown oracle '" + name + "' (known: " + commaList(knownOracleNames()) + ")");
 }
 
 }  // namespace strad

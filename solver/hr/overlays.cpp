@@ -123,11 +123,9 @@ void OverlayCover::pull(Hierarchy& h) const {
       TimeProjection projection(h[o].frames());
       for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
         const uint32_t x = covered_[c].element;
-        projection.add({h[x].radiosity, h.slope(x)}, h[x].frames());
+        projection.add(h.line(x), h[x].frames());
       }
-      const RadiosityLine line = projection.line();
-      h[o].radiosity = line.mean;
-      h.setSlope(o, line.slope);
+      h.setLine(o, projection.line());
       continue;
     }
     glm::dvec3 sum(0.0);
@@ -144,14 +142,13 @@ void OverlayCover::pull(Hierarchy& h) const {
 void OverlayCover::spread(const Hierarchy& h, std::vector<float>& spread) const {
   for (size_t i = 0; i < overlays_.size(); ++i) {
     const uint32_t o = overlays_[i];
-    const RadiosityLine b{h[o].radiosity, h.slope(o)};
+    const RadiosityLine b = h.line(o);
     float stray = 0.0f;
     for (uint32_t c = start_[i]; c < start_[i + 1]; ++c) {
       const uint32_t x = covered_[c].element;
-      const float off =
-          h.hasSlopes()
-              ? float(lineDeviation({h[x].radiosity, h.slope(x)}, h[x].frames(), b, h[o].frames()))
-              : maxAbs(h[x].radiosity - b.mean);
+      const float off = h.hasSlopes()
+                            ? float(lineDeviation(h.line(x), h[x].frames(), b, h[o].frames()))
+                            : maxAbs(h[x].radiosity - b.mean);
       stray = std::max(stray, off + spread[x]);
     }
     spread[o] = stray;

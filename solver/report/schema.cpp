@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "solver/hr/oracle.h"
+#include "solver/util/format.h"
 
 namespace strad {
 
@@ -45,11 +46,9 @@ void read(const JsonCursor& c, std::string& x) {
 }
 void read(const JsonCursor& c, TimeBasis& x) {
   const std::optional<TimeBasis> basis = timeBasisNamed(c.string());
-  if (!basis) {
-    std::string known;
-    for (const std::string& name : timeBasisNames()) known += (known.empty() ? "" : ", ") + name;
-    c.fail("is \"" + c.string() + "\", not a time basis (known: " + known + ")");
-  }
+  if (!basis)
+    c.fail("is \"" + c.string() + "\", not a time basis (known: " + commaList(timeBasisNames()) +
+           ")");
   x = *basis;
 }
 
@@ -135,11 +134,9 @@ SolverSettings readSettings(const JsonCursor& c) {
           "in [1, " + std::to_string(kMaxQuadratureOrder) + "]");
   require("time_samples", settings.timeSamples >= 1, ">= 1");
   const std::vector<std::string> oracles = knownOracleNames();
-  if (std::find(oracles.begin(), oracles.end(), settings.oracle) == oracles.end()) {
-    std::string known;
-    for (const std::string& name : oracles) known += (known.empty() ? "" : ", ") + name;
-    c["oracle"].fail("is \"" + settings.oracle + "\", not an oracle (known: " + known + ")");
-  }
+  if (std::find(oracles.begin(), oracles.end(), settings.oracle) == oracles.end())
+    c["oracle"].fail("is \"" + settings.oracle + "\", not an oracle (known: " + commaList(oracles) +
+                     ")");
   // Which were given is a solution's (its default_settings), not known from the values.
   settings.given.reset();
   return settings;

@@ -20,4 +20,10 @@ std::string inQuotes(std::string_view text) {
   return quoted;
 }
 
+std::string commaList(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
 }  // namespace strad

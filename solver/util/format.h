@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace strad {
 
@@ -11,5 +12,8 @@ std::string formatNumber(double value);
 
 // "name" with its quotes, for names and words quoted in messages.
 std::string inQuotes(std::string_view text);
+
+// "bf, bf-uniform": names as a message lists them.
+std::string commaList(const std::vector<std::string>& names);
 
 }  // namespace strad
