@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   try {
     const int exitCode = dispatch(std::vector<std::string>(argv + 1, argv + argc));
-    // What went to stdout (help, compare's table) must have arrived.
-    strad::writeStdout("");
+    // What went to stdout (help, compare's table, a report) must have arrived.
+    strad::closeStdout();
     return exitCode;
   } catch (const strad::InputError& e) {
     printError(e.where(), e.what());

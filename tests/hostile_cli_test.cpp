@@ -68,6 +68,27 @@ std::string renderOf(const fs::path& scene, const TempDir& dir) {
          shellArgument(dir / "out.png") + kCoarse;
 }
 
+// Runs strad with stdout redirected by `redirection` (">/dev/full", ">&-"); stderr is captured.
+Run runWithStdout(const std::string& arguments, const std::string& redirection,
+                  const TempDir& dir) {
+  const fs::path err = dir / "err.txt";
+  const std::string command = std::string("'") + STRAD_BINARY + "' " + arguments + " " +
+                              redirection + " 2>" + shellArgument(err);
+  const int status = std::system(command.c_str());
+  Run run;
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.err = readFile(err);
+  return run;
+}
+
+fs::path writeSampleReport(const TempDir& dir) {
+  const fs::path report = dir / "r.json";
+  writeFile(report, strad::makeSolveReport(strad::test::sampleSolution(),
+                                           strad::test::sampleScene(), strad::test::sampleContext())
+                        .dump());
+  return report;
+}
+
 }  // namespace
 
 TEST_CASE("integers beyond int, too many threads and hexadecimal numbers say what is allowed",
@@ -272,25 +293,40 @@ TEST_CASE("a report name too long for the file system is exit 2 before solving",
 }
 
 TEST_CASE("stdout that cannot be written is exit 3 when it has no room", "[cli][hostile]") {
+  // Without the device the shell would make /dev/full a regular file, and the checks would
+  // fail for another reason (Catch2 2 has no SKIP).
+  struct stat full {};
+  if (::stat("/dev/full", &full) != 0 || !S_ISCHR(full.st_mode))
+    FAIL("/dev/full is not a character device here: the test needs it");
   const TempDir dir;
-  const fs::path report = dir / "r.json";
-  writeFile(report, strad::makeSolveReport(strad::test::sampleSolution(),
-                                           strad::test::sampleScene(), strad::test::sampleContext())
-                        .dump());
-  const auto exitCodeToFull = [&dir](const std::string& arguments) {
-    const std::string command = std::string("'") + STRAD_BINARY + "' " + arguments +
-                                " >/dev/full 2>'" + (dir / "err.txt").string() + "'";
-    const int status = std::system(command.c_str());
-    INFO(readFile(dir / "err.txt"));
-    CHECK(readFile(dir / "err.txt").rfind("error: resource limit: stdout: cannot write: ", 0) == 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  };
-  CHECK(exitCodeToFull("compare " + shellArgument(report) + " " + shellArgument(report)) == 3);
-  CHECK(exitCodeToFull("solve " + shellArgument(kSquares) + " --mode static" + kCoarse) == 3);
-  CHECK(exitCodeToFull("--help") == 3);
+  const fs::path report = writeSampleReport(dir);
+  for (const std::string& arguments :
+       {"compare " + shellArgument(report) + " " + shellArgument(report),
+        "solve " + shellArgument(kSquares) + " --mode static" + kCoarse, std::string("--help"),
+        std::string("render --help")}) {
+    INFO("strad " << arguments);
+    requireOneErrorLine(runWithStdout(arguments, ">/dev/full", dir), 3,
+                        "resource limit: stdout: cannot write: ");
+  }
   const Run device = runStrad(
       "solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report /dev/full", dir);
   requireOneErrorLine(device, 3, "resource limit: /dev/full: cannot write: ");
+}
+
+TEST_CASE("a closed stdout fails a command that prints to it, and no other", "[cli][hostile]") {
+  const TempDir dir;
+  const fs::path report = writeSampleReport(dir);
+  requireOneErrorLine(
+      runWithStdout("compare " + shellArgument(report) + " " + shellArgument(report), ">&-", dir),
+      2, "stdout: cannot write: ");
+  // Nothing goes to stdout: closing it at the end finds it never open, which is no failure.
+  const fs::path written = dir / "written.json";
+  const Run solve = runWithStdout("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                                      " --report " + shellArgument(written),
+                                  ">&-", dir);
+  INFO(solve.err);
+  CHECK(solve.exitCode == 0);
+  CHECK(json::parse(readFile(written))["format"] == "strad-report/1");
 }
 
 TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before they are built",

@@ -200,6 +200,14 @@ void writeStdout(std::string_view bytes) {
   if (const int error = writeAll(STDOUT_FILENO, bytes)) throwWriteFailure("stdout", error);
 }
 
+void closeStdout() {
+  writeStdout("");
+  // Linux closes the descriptor even when close is interrupted, and what it would have said
+  // is lost: not a failure to report. EBADF: stdout was never open, and nothing was written.
+  if (::close(STDOUT_FILENO) != 0 && errno != EINTR && errno != EBADF)
+    throwWriteFailure("stdout", errno);
+}
+
 void checkWritable(const std::filesystem::path& path) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);

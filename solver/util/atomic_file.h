@@ -24,6 +24,11 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
 // limit), else InputError("stdout", reason), as for a closed pipe.
 void writeStdout(std::string_view bytes);
 
+// Flushes and closes stdout at the end of a command, throwing as writeStdout does: some file
+// systems (NFS) report a failed write only when the file is closed. A stdout closed from the
+// start (>&-) is no failure when nothing was written to it. Nothing may go to stdout after.
+void closeStdout();
+
 // Throws InputError(path, reason) when a file obviously cannot be written there (its directory
 // does not exist or is not writable, it is a directory, its name or path is too long, or the
 // temporary file cannot be made beside it: made and removed to see), so a long solve is not
