@@ -252,6 +252,56 @@ TEST_CASE("under ulimit -f a report is exit 3 naming it, and leaves no temporary
                            logs, "ulimit -f 1; exec ");
   requireOneErrorLine(run, 3, "resource limit: " + report.string() + ": cannot write: ");
   CHECK(fs::is_empty(dir.path()));
+  // A PNG alike (640 x 480 pixels compress to more than 512 bytes).
+  const fs::path png = dir / "p.png";
+  const Run render = runStrad("render " + shellArgument(kSquares) + " --mode static --frame 0" +
+                                  kCoarse + " --out " + shellArgument(png),
+                              logs, "ulimit -f 1; exec ");
+  requireOneErrorLine(render, 3, "resource limit: " + png.string() + ": cannot write: ");
+  CHECK(fs::is_empty(dir.path()));
+}
+
+TEST_CASE("strad solve passes over a stale temporary file that has its process id",
+          "[cli][hostile][output]") {
+  const TempDir dir, logs;
+  const fs::path report = dir / "r.json";
+  // The shell makes the file strad's temporary name would be, then becomes strad: same pid.
+  const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                               " --report " + shellArgument(report),
+                           logs, "echo stale >" + shellArgument(report) + ".tmp.$$; exec ");
+  INFO(run.err);
+  REQUIRE(run.exitCode == 0);
+  CHECK(json::parse(readFile(report))["format"] == "strad-report/1");
+  int stale = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir.path()))
+    if (entry.path() != report) {
+      ++stale;
+      CHECK(entry.path().filename().string().rfind("r.json.tmp.", 0) == 0);
+      CHECK(readFile(entry.path()) == "stale\n");
+    }
+  CHECK(stale == 1);
+}
+
+TEST_CASE("every command that writes a file refuses a missing directory before solving",
+          "[cli][hostile][output]") {
+  const TempDir dir;
+  const fs::path missing = dir / "missing", report = missing / "r.json", png = missing / "p.png";
+  const std::string scene = shellArgument(kSquares),
+                    reportFlag = " --report " + shellArgument(report);
+  // sweep checks its report before it reads the reference, which need not exist.
+  const std::pair<std::string, fs::path> cases[] = {
+      {"solve " + scene + " --mode static" + reportFlag, report},
+      {"bench " + scene + reportFlag, report},
+      {"lifetimes " + scene + reportFlag, report},
+      {"reference " + scene + reportFlag, report},
+      {"sweep " + scene + " --reference " + shellArgument(dir / "ref.json") + reportFlag, report},
+      {"render " + scene + " --mode static --frame 0 --out " + shellArgument(png), png}};
+  for (const auto& [arguments, output] : cases) {
+    INFO("strad " << arguments);
+    requireOneErrorLine(runStrad(arguments + kCoarse, dir), 2,
+                        output.string() + ": directory " + missing.string() + " does not exist");
+  }
+  CHECK_FALSE(fs::exists(missing));
 }
 
 TEST_CASE("a stale temporary name is passed over, and a name of 245 bytes is written",
