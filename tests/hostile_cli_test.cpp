@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <filesystem>
@@ -87,6 +88,18 @@ fs::path writeSampleReport(const TempDir& dir) {
                                            strad::test::sampleScene(), strad::test::sampleContext())
                         .dump());
   return report;
+}
+
+// A file name of `bytes` bytes, ending in ".json".
+std::string nameOfLength(size_t bytes, char filler) {
+  return std::string(bytes - 5, filler) + ".json";
+}
+
+// The directory's limit on names (255 on most file systems).
+size_t nameMaxOf(const fs::path& directory) {
+  const long nameMax = ::pathconf(directory.c_str(), _PC_NAME_MAX);
+  REQUIRE(nameMax > 5);
+  return size_t(nameMax);
 }
 
 }  // namespace
@@ -304,7 +317,7 @@ TEST_CASE("every command that writes a file refuses a missing directory before s
   CHECK_FALSE(fs::exists(missing));
 }
 
-TEST_CASE("a stale temporary name is passed over, and a name of 245 bytes is written",
+TEST_CASE("a stale temporary name is passed over, and the longest names are written",
           "[output][hostile]") {
   const TempDir dir;
   const fs::path path = dir / "r.json";
@@ -318,28 +331,40 @@ TEST_CASE("a stale temporary name is passed over, and a name of 245 bytes is wri
   CHECK(fs::is_directory(stale.string() + ".1"));
   CHECK_FALSE(fs::exists(stale.string() + ".2"));
 
-  const fs::path longest = dir / (std::string(240, 'r') + ".json");
-  CHECK_NOTHROW(strad::checkWritable(longest));
-  strad::writeFileAtomically(longest, "report");
-  CHECK(readFile(longest) == "report");
+  // 245 bytes (the longest the directory takes, if less), and the directory's limit.
+  const size_t nameMax = nameMaxOf(dir.path());
+  for (const size_t bytes : {std::min<size_t>(245, nameMax), nameMax}) {
+    INFO(bytes << " bytes");
+    const fs::path longest = dir / nameOfLength(bytes, 'r');
+    CHECK_NOTHROW(strad::checkWritable(longest));
+    strad::writeFileAtomically(longest, "report");
+    CHECK(readFile(longest) == "report");
+  }
 }
 
 TEST_CASE("a report name too long for the file system is exit 2 before solving",
           "[cli][hostile][output]") {
   const TempDir dir, logs;
-  const fs::path report = dir / (std::string(251, 'r') + ".json");
+  const size_t nameMax = nameMaxOf(dir.path());
+  const fs::path report = dir / nameOfLength(nameMax + 1, 'r');
   const Run run = runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
                                " --report " + shellArgument(report),
                            logs);
-  requireOneErrorLine(run, 2, report.string() + ": file name longer than the 255 bytes");
+  requireOneErrorLine(run, 2,
+                      report.string() + ": file name longer than the " + std::to_string(nameMax) +
+                          " bytes the file system allows");
   CHECK(fs::is_empty(dir.path()));
-  // 245 bytes is a good name.
-  const fs::path longest = dir / (std::string(240, 'r') + ".json");
-  REQUIRE(runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse + " --report " +
-                       shellArgument(longest),
-                   logs)
-              .exitCode == 0);
-  CHECK(json::parse(readFile(longest))["format"] == "strad-report/1");
+  // 245 bytes (the longest the directory takes, if less) and the limit itself are good names,
+  // whose temporary names are shortened to fit.
+  for (const size_t bytes : {std::min<size_t>(245, nameMax), nameMax}) {
+    INFO(bytes << " bytes");
+    const fs::path longest = dir / nameOfLength(bytes, 'r');
+    REQUIRE(runStrad("solve " + shellArgument(kSquares) + " --mode static" + kCoarse +
+                         " --report " + shellArgument(longest),
+                     logs)
+                .exitCode == 0);
+    CHECK(json::parse(readFile(longest))["format"] == "strad-report/1");
+  }
 }
 
 TEST_CASE("stdout that cannot be written is exit 3 when it has no room", "[cli][hostile]") {
