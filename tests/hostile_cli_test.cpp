@@ -315,6 +315,14 @@ TEST_CASE("every command that writes a file refuses a missing directory before s
                         output.string() + ": directory " + missing.string() + " does not exist");
   }
   CHECK_FALSE(fs::exists(missing));
+  // A file where the directory should be (report.json/r.json) is no directory.
+  const fs::path file = dir / "report.json";
+  writeFile(file, "{}");
+  requireOneErrorLine(runStrad("solve " + scene + " --mode static --report " +
+                                   shellArgument(file / "r.json") + kCoarse,
+                               dir),
+                      2, (file / "r.json").string() + ": " + file.string() + " is not a directory");
+  CHECK(readFile(file) == "{}");
 }
 
 TEST_CASE("a stale temporary name is passed over, and the longest names are written",

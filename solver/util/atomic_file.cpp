@@ -220,7 +220,9 @@ void checkWritable(const std::filesystem::path& path) {
   const std::filesystem::path destination = followSymlinks(path);
   const std::filesystem::path directory = directoryOf(destination);
   if (!std::filesystem::is_directory(directory, error))
-    throw InputError(path.string(), "directory " + directory.string() + " does not exist");
+    throw InputError(path.string(), std::filesystem::exists(directory, error)
+                                        ? directory.string() + " is not a directory"
+                                        : "directory " + directory.string() + " does not exist");
   if (::access(directory.c_str(), W_OK) != 0)
     throw InputError(path.string(), "directory " + directory.string() + " is not writable");
   // Names the rename would refuse at the end.
