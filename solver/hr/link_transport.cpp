@@ -22,13 +22,15 @@ TransportedLine transportedLine(const Link& link, float formFactorSlope,
 }
 
 double errorInReceiver(const Link& link, const Hierarchy& hierarchy) {
-  if (!hierarchy.hasSlopes())
-    return double(maxAbs(hierarchy[link.sender].radiosity)) * link.errorMagnitude();
+  return maxComponent(senderDeviation(link, hierarchy, glm::dvec3(0.0))) * link.errorMagnitude();
+}
+
+glm::dvec3 senderDeviation(const Link& link, const Hierarchy& hierarchy, const glm::dvec3& c) {
+  if (!hierarchy.hasSlopes()) return glm::abs(glm::dvec3(hierarchy[link.sender].radiosity) - c);
   const FrameSpan shared =
       overlapOf(hierarchy[link.receiver].frames(), hierarchy[link.sender].frames());
-  const double largest = std::max(maxAbs(hierarchy.radiosityAt(link.sender, shared.begin)),
-                                  maxAbs(hierarchy.radiosityAt(link.sender, shared.end - 1)));
-  return largest * link.errorMagnitude();
+  return glm::max(glm::abs(glm::dvec3(hierarchy.radiosityAt(link.sender, shared.begin)) - c),
+                  glm::abs(glm::dvec3(hierarchy.radiosityAt(link.sender, shared.end - 1)) - c));
 }
 
 MadeLink linkFromEstimate(uint32_t receiver, uint32_t sender, const LinkEstimate& estimate,

@@ -37,6 +37,11 @@ TransportedLine transportedLine(const Link& link, float formFactorSlope,
 // link makes in its receiver.
 double errorInReceiver(const Link& link, const Hierarchy& hierarchy);
 
+// How far the sender's radiosity strays from `c` over the frames both cover, per channel: its
+// mean's distance under the constant basis, the larger at the two end frames (where a line's
+// extremes are) under the linear basis.
+glm::dvec3 senderDeviation(const Link& link, const Hierarchy& hierarchy, const glm::dvec3& c);
+
 // A bound on the light the link misses in its receiver (before the receiver's reflectance) by
 // carrying its sender's mean, `senderSpread` bounding how far the sender's descendants stray
 // from that mean.

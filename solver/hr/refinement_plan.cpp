@@ -25,6 +25,7 @@ void RefinementPlanner::beginPass(double brightest) {
   brightest_ = brightest;
   threshold_ = thresholdFor(brightest_);
   if (state_.oracle.needsReceiverBudget()) collectBudgets();
+  collectStrays();
 }
 
 bool RefinementPlanner::asks(const Link& link) const {
@@ -45,7 +46,35 @@ bool RefinementPlanner::resamplesItsFrames(const Link& link) const {
 
 bool RefinementPlanner::wantsRefinement(const Link& link) const {
   return state_.oracle.mustRefine(errorInReceiver(link, state_.hierarchy), threshold_, brightest_,
-                                  receiverBudget(link.receiver));
+                                  receiverBudget(link.receiver)) &&
+         receiverStrays(link.receiver);
+}
+
+bool RefinementPlanner::receiverStrays(uint32_t e) const {
+  return e >= strays_.size() || double(strays_[e]) > threshold_;
+}
+
+void RefinementPlanner::collectStrays() {
+  const Hierarchy& hierarchy = state_.hierarchy;
+  const std::vector<Link>& links = state_.links;
+  // c per receiver: its senders' mean radiosity weighted by form factor.
+  std::vector<double> formFactors(hierarchy.size(), 0.0);
+  std::vector<glm::dvec3> c(hierarchy.size(), glm::dvec3(0.0));
+  for (const Link& link : links) {
+    formFactors[link.receiver] += double(link.formFactor);
+    c[link.receiver] += double(link.formFactor) * glm::dvec3(hierarchy[link.sender].radiosity);
+  }
+  std::vector<glm::dvec3> strays(hierarchy.size(), glm::dvec3(0.0));
+  for (uint32_t e = 0; e < hierarchy.size(); ++e) {
+    if (formFactors[e] > 0) c[e] /= formFactors[e];
+    const double rho = maxComponent(state_.reflectance[hierarchy.faceOf(e)]);
+    strays[e] = 2 * rho * std::abs(1 - formFactors[e]) * c[e];
+  }
+  for (const Link& link : links)
+    strays[link.receiver] +=
+        link.errorMagnitude() * senderDeviation(link, hierarchy, c[link.receiver]);
+  strays_.resize(hierarchy.size());
+  for (uint32_t e = 0; e < hierarchy.size(); ++e) strays_[e] = float(maxComponent(strays[e]));
 }
 
 ReceiverBudget RefinementPlanner::receiverBudget(uint32_t e) const {

@@ -35,8 +35,10 @@ class RefinementPlanner {
   // over parts of its life: a time split, or a push down to an element's time children.
   bool resamplesItsFrames(const Link& link) const;
   bool splittableInSpace(uint32_t e) const;
-  // Accounted bytes of the receiver budgets.
-  uint64_t bytes() const { return budgets_.size() * sizeof(ReceiverBudget); }
+  // Accounted bytes of the receiver budgets and strays.
+  uint64_t bytes() const {
+    return budgets_.size() * sizeof(ReceiverBudget) + strays_.size() * sizeof(float);
+  }
 
  private:
   double thresholdFor(double brightest) const;
@@ -48,11 +50,17 @@ class RefinementPlanner {
   bool senderTooCoarse(const Link& link) const;
   ReceiverBudget receiverBudget(uint32_t e) const;
   void collectBudgets();
+  // Per element, how far the light its own links bring may stray over it from its mean, their
+  // errors summed where their senders differ (docs/formulation.md 4, "The receiver's links
+  // together"), at the current radiosities.
+  void collectStrays();
+  bool receiverStrays(uint32_t e) const;
 
   const SolveState& state_;
   double threshold_ = 0;                 // thresholdFor(brightest_)
   double brightest_ = 0;                 // the largest radiosity threshold_ follows
   std::vector<ReceiverBudget> budgets_;  // per element, when the oracle asks
+  std::vector<float> strays_;            // per element made before this pass
 };
 
 }  // namespace strad
