@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ struct AnalyticCase {
   std::string scene;                 // scenes/analytic/NAME.json
   std::vector<std::string> objects;  // whose area-weighted mean radiosity is known
   double exact;                      // in every channel, at the frames that `holds` accepts
-  double eps, minArea;               // refinement settings of the solves
+  // Refinement settings of the solves; none: each mode's defaults, as users run it.
+  std::optional<double> eps, minArea;
   std::function<bool(int frame)> holds = [](int) { return true; };
 };
 
@@ -38,6 +40,12 @@ const std::vector<AnalyticCase>& analyticCases() {
       {"furnace-0.9", {"furnace_box"}, 10.0, 1e-3, 1e-2},
       {"furnace-0.99", {"furnace_box"}, 100.0, 1e-3, 1e-2},
       {"furnace-0.999", {"furnace_box"}, 1000.0, 1e-3, 4e-3},
+      // At the defaults, whatever the reflectance: the threshold shrinks with (1 - rho), but
+      // in a closed box of one material every point gathers the same light.
+      {"furnace-0.5", {"furnace_box"}, 2.0, std::nullopt, std::nullopt},
+      {"furnace-0.9", {"furnace_box"}, 10.0, std::nullopt, std::nullopt},
+      {"furnace-0.99", {"furnace_box"}, 100.0, std::nullopt, std::nullopt},
+      {"furnace-0.999", {"furnace_box"}, 1000.0, std::nullopt, std::nullopt},
       // The largest radiosity the loader accepts solves to finite numbers, and exactly.
       {"furnace-largest", {"furnace_box"}, 1e30, 1e-3, 4e-3},
       // The blocker is clear of the squares but at frames 10 to 14.
@@ -66,15 +74,19 @@ double toleranceFor(const AnalyticCase& c, const Scene& scene) {
     rho = std::max(rho, maxComponent(m.reflectance));
   }
   constexpr double kLinkErrors = 4, kQuadratureFloor = 1e-3, kRowSumError = 1e-5;
-  return kQuadratureFloor + kLinkErrors * c.eps * brightest / c.exact +
+  // The defaults' largest eps is frame by frame's.
+  const double eps = c.eps.value_or(kFrameByFrameEps);
+  return kQuadratureFloor + kLinkErrors * eps * brightest / c.exact +
          kRowSumError * rho / (1 - rho);
 }
 
-// The case of `scene` solved in both modes with every oracle, checked at every frame it holds.
-void checkAnalyticCase(const std::string& sceneName) {
+// The case of `scene` solved in both modes with every oracle, checked at every frame it holds:
+// at the case's own settings, or at the defaults.
+void checkAnalyticCase(const std::string& sceneName, bool atDefaults = false) {
   const auto& cases = analyticCases();
-  const auto c = std::find_if(cases.begin(), cases.end(),
-                              [&](const AnalyticCase& a) { return a.scene == sceneName; });
+  const auto c = std::find_if(cases.begin(), cases.end(), [&](const AnalyticCase& a) {
+    return a.scene == sceneName && a.eps.has_value() != atDefaults;
+  });
   REQUIRE(c != cases.end());
   const Scene scene = test::analyticScene(c->scene);
   const double tolerance = toleranceFor(*c, scene);
@@ -82,7 +94,7 @@ void checkAnalyticCase(const std::string& sceneName) {
     for (const std::string& oracle : knownOracleNames()) {
       SolverSettings settings;
       settings.eps = c->eps;
-      settings.minArea = c->minArea;
+      settings.minArea = c->minArea.value_or(0.0);
       settings.oracle = oracle;
       const SolveSetup setup(scene, settings);
       const Solution solution = solve(setup, mode);
@@ -139,6 +151,12 @@ TEST_CASE("analytic: furnace at rho 0.99", "[analytic]") {
 }
 TEST_CASE("analytic: furnace at rho 0.999", "[analytic]") {
   checkAnalyticCase("furnace-0.999");
+}
+TEST_CASE("analytic: furnaces from rho 0.5 to 0.999 at the defaults", "[analytic]") {
+  for (const char* name : {"furnace-0.5", "furnace-0.9", "furnace-0.99", "furnace-0.999"}) {
+    INFO(name);
+    checkAnalyticCase(name, true);
+  }
 }
 TEST_CASE("analytic: furnace at the largest accepted radiosity", "[analytic]") {
   checkAnalyticCase("furnace-largest");
