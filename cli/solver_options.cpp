@@ -23,7 +23,8 @@ constexpr int kMaxThreads = 1024;
 std::string epsHelp() {
   return "refinement threshold, relative: a link is refined while the oracle's estimate of the "
          "error it makes in its receiver's radiosity exceeds X times the brightest face's "
-         "radiosity times (1 - the largest reflectance)";
+         "radiosity times (1 - the largest reflectance), and so does the bound on what all its "
+         "receiver's links bring together (docs/formulation.md, section 4)";
 }
 
 std::string oracleNames() {

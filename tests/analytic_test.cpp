@@ -40,8 +40,10 @@ const std::vector<AnalyticCase>& analyticCases() {
       {"furnace-0.9", {"furnace_box"}, 10.0, 1e-3, 1e-2},
       {"furnace-0.99", {"furnace_box"}, 100.0, 1e-3, 1e-2},
       {"furnace-0.999", {"furnace_box"}, 1000.0, 1e-3, 4e-3},
-      // At the defaults, whatever the reflectance: the threshold shrinks with (1 - rho), but
-      // in a closed box of one material every point gathers the same light.
+      // At the defaults users run: a form factor, and the furnaces whatever the reflectance (the
+      // threshold shrinks with 1 - rho, but in a closed box of one material every point gathers the
+      // same light).
+      {"parallel-squares", {"receiver_square"}, 0.199825, std::nullopt, std::nullopt},
       {"furnace-0.5", {"furnace_box"}, 2.0, std::nullopt, std::nullopt},
       {"furnace-0.9", {"furnace_box"}, 10.0, std::nullopt, std::nullopt},
       {"furnace-0.99", {"furnace_box"}, 100.0, std::nullopt, std::nullopt},
@@ -151,6 +153,9 @@ TEST_CASE("analytic: furnace at rho 0.99", "[analytic]") {
 }
 TEST_CASE("analytic: furnace at rho 0.999", "[analytic]") {
   checkAnalyticCase("furnace-0.999");
+}
+TEST_CASE("analytic: parallel squares at the defaults", "[analytic]") {
+  checkAnalyticCase("parallel-squares", true);
 }
 TEST_CASE("analytic: furnaces from rho 0.5 to 0.999 at the defaults", "[analytic]") {
   for (const char* name : {"furnace-0.5", "furnace-0.9", "furnace-0.99", "furnace-0.999"}) {
