@@ -1,6 +1,7 @@
 #include "solver/hr/refinement_plan.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "solver/hr/link_transport.h"
 
@@ -48,6 +49,10 @@ bool RefinementPlanner::wantsRefinement(const Link& link) const {
   return state_.oracle.mustRefine(errorInReceiver(link, state_.hierarchy), threshold_, brightest_,
                                   receiverBudget(link.receiver)) &&
          receiverStrays(link.receiver);
+}
+
+void RefinementPlanner::linkMadeFor(uint32_t receiver) {
+  if (receiver < strays_.size()) strays_[receiver] = std::numeric_limits<float>::infinity();
 }
 
 bool RefinementPlanner::receiverStrays(uint32_t e) const {

@@ -35,6 +35,8 @@ class RefinementPlanner {
   // over parts of its life: a time split, or a push down to an element's time children.
   bool resamplesItsFrames(const Link& link) const;
   bool splittableInSpace(uint32_t e) const;
+  // The receiver of a link made in this pass: its stray, of the links it had, no longer holds.
+  void linkMadeFor(uint32_t receiver);
   // Accounted bytes of the receiver budgets and strays.
   uint64_t bytes() const {
     return budgets_.size() * sizeof(ReceiverBudget) + strays_.size() * sizeof(float);

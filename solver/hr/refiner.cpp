@@ -152,6 +152,7 @@ void Refiner::placeChildren(const std::vector<uint32_t>& childStart, std::vector
     uint32_t slot = pending_[j];  // the parent's, free for its first child
     for (uint32_t c = childStart[r]; c < childStart[r + 1]; ++c) {
       if (!childExists_[c]) continue;
+      planner_.linkMadeFor(children_[c].link.receiver);
       if (slot == kNoElement) {
         slot = uint32_t(state_.links.size());
         state_.appendLink(children_[c]);
