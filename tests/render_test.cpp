@@ -3,6 +3,7 @@
 // round trips and `strad render`'s errors.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <limits>
 #include <set>
 
 #include "baseline/frame_by_frame.h"
@@ -158,6 +159,27 @@ TEST_CASE("face parameters: the bilinear map inverted on a trapezoid", "[render]
   const Vec2 found = faceParameterOf(triangle, Vec3(1, 0.5, 1), Vec2(0));
   CHECK(found.x == Approx(0.25));
   CHECK(found.y == Approx(0.25));
+}
+
+TEST_CASE("the ray caster refuses a ray Embree would abort on, and traces one at its edge",
+          "[render]") {
+  const Scene scene = test::analyticScene("parallel-squares");
+  const Placement placement(scene);
+  const RayCaster caster(placement, 0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 down(0, -1, 0);
+  // Non-finite, or finite in single precision but beyond the 1.8e18 Embree asserts rays within.
+  const Ray bad[] = {{Vec3(nan, 0, 0), down},
+                     {Vec3(0.5, 1e19, 0.5), down},
+                     {Vec3(0.5, 0.5, -3e38), down},
+                     {Vec3(0.5, 0.5, 0.5), Vec3(0, -1e19, 0)}};
+  for (const Ray& ray : bad) {
+    INFO(ray.origin.x << " " << ray.origin.y << " " << ray.origin.z);
+    CHECK_THROWS_AS(caster.intersect(ray), std::invalid_argument);
+  }
+  // From 1e18 m above, straight down onto the squares: still within Embree's range.
+  const auto hit = caster.intersect({Vec3(0.5, 1e18, 0.5), down});
+  CHECK(hit.has_value());
 }
 
 TEST_CASE("lookup: a hand-built hierarchy, split in time and space", "[render]") {

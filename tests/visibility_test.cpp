@@ -286,7 +286,10 @@ TEST_CASE("Invalid queries are refused, not passed to Embree", "[visibility]") {
   const Segment bad[] = {{Vec3(nan, 0, 0), Vec3(1.0)},
                          {Vec3(0.0), Vec3(0, nan, 0)},
                          {Vec3(0.0), Vec3(0, 0, inf)},
-                         {Vec3(-1e300), Vec3(1e300)}};  // beyond single precision
+                         {Vec3(-1e300), Vec3(1e300)},  // beyond single precision
+                         // Finite floats, but beyond the 1.8e18 Embree asserts rays within.
+                         {Vec3(1e19, 0, 0), Vec3(0.0)},
+                         {Vec3(0.0), Vec3(0, 0, -2e18)}};
   for (const Segment& s : bad) {
     CHECK_THROWS_AS(visibility.occluded(s, 0), std::invalid_argument);
     const Segment batch[] = {good, s};

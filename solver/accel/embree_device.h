@@ -5,6 +5,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -13,6 +14,15 @@
 #include "solver/scene/placement.h"
 
 namespace strad {
+
+// Embree asserts that every component of a ray's origin and direction is at most its
+// FLT_LARGE in magnitude (a NaN fails too), and Debian's build keeps the assertion: a ray
+// beyond it aborts the process. Rays are checked against it before they are traced.
+constexpr float kEmbreeLargestRayComponent = 1.844e18f;
+
+inline bool withinEmbreeRange(float component) {
+  return std::abs(component) <= kEmbreeLargestRayComponent;
+}
 
 class EmbreeDevice {
  public:

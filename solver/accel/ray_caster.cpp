@@ -87,9 +87,13 @@ std::optional<SurfaceHit> RayCaster::intersect(const Ray& ray) const {
   rayHit.ray.dir_x = float(ray.direction.x);
   rayHit.ray.dir_y = float(ray.direction.y);
   rayHit.ray.dir_z = float(ray.direction.z);
+  // Embree would abort the process on a ray beyond its range (withinEmbreeRange).
   for (float c : {rayHit.ray.org_x, rayHit.ray.org_y, rayHit.ray.org_z, rayHit.ray.dir_x,
                   rayHit.ray.dir_y, rayHit.ray.dir_z})
-    if (!std::isfinite(c)) throw std::invalid_argument("ray caster: non-finite ray");
+    if (!withinEmbreeRange(c))
+      throw std::invalid_argument(
+          "ray caster: a ray beyond what Embree traces (not finite, or a coordinate over 1.8e18 "
+          "in single precision)");
   rayHit.ray.tnear = 0.0f;
   rayHit.ray.tfar = std::numeric_limits<float>::infinity();
   rayHit.ray.mask = 0xFFFFFFFFu;

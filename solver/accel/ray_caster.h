@@ -27,7 +27,9 @@ class RayCaster {
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
 
-  // The nearest hit in front of the origin, if any. Thread-safe.
+  // The nearest hit in front of the origin, if any. Thread-safe. Throws std::invalid_argument
+  // for a ray Embree cannot trace (withinEmbreeRange), which the scene's bounds on coordinates
+  // rule out for the camera's rays.
   std::optional<SurfaceHit> intersect(const Ray& ray) const;
 
  private:

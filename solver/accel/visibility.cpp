@@ -41,18 +41,20 @@ struct RayFields {
   float org[3], dir[3];
 };
 
-// Returns false for a zero-length segment, which nothing can block. Throws on non-finite input
-// (NaN, infinite, or beyond single precision, which rounds to infinite): Embree aborts the
-// process on a NaN ray.
+// Returns false for a zero-length segment, which nothing can block. Throws on input beyond
+// what Embree traces (withinEmbreeRange: NaN, infinite, or a component over 1.8e18 in single
+// precision), which it would abort the process on.
 bool segmentToRay(const Segment& segment, const Vec3& centre, RayFields& ray) {
-  float zero = 0.0f;  // stays 0 only if every field is finite: x * 0 is NaN for NaN and inf
+  bool inRange = true;
   for (int i = 0; i < 3; ++i) {
     ray.org[i] = float(segment.from[i] - centre[i]);
     ray.dir[i] = float(segment.to[i] - segment.from[i]);
-    zero += ray.org[i] * 0.0f + ray.dir[i] * 0.0f;
+    inRange &= withinEmbreeRange(ray.org[i]) & withinEmbreeRange(ray.dir[i]);
   }
-  if (zero != 0.0f)
-    throw std::invalid_argument("visibility: a segment that is not finite in single precision");
+  if (!inRange)
+    throw std::invalid_argument(
+        "visibility: a segment beyond what Embree traces (not finite, or a coordinate over "
+        "1.8e18 in single precision)");
   return ray.dir[0] != 0.0f || ray.dir[1] != 0.0f || ray.dir[2] != 0.0f;
 }
 
