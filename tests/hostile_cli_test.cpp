@@ -129,8 +129,10 @@ TEST_CASE("compare names a differing setting at its JSON pointer", "[cli][hostil
   requireOneErrorLine(runStrad("compare " + shellArgument(base) + " " + shellArgument(other), dir),
                       2, other.string() + ":/settings/eps: 0.02 but BASE has 0.05");
 }
-TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit 2 at its key",
-          "[cli][hostile][scene]") {
+TEST_CASE(
+    "a camera beyond 1e9 m, a zero or parallel up, a look_at at the position or a field of view "
+    "outside (0, 180) is exit 2 at its key",
+    "[cli][hostile][scene]") {
   const TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
       {"position", "1e19"}, {"position", "3.5e38"}, {"position", "1e160"}, {"look_at", "-2e9"}};
@@ -153,6 +155,23 @@ TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit
   path = writeScene(dir, "at.json", scene);
   requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
                       path.string() + ":/camera/look_at: look_at must differ from position");
+  scene = squares();
+  json& camera = scene["camera"];
+  camera["up"] = json::array();
+  for (int i = 0; i < 3; ++i)
+    camera["up"].push_back(camera["look_at"][i].get<double>() -
+                           camera["position"][i].get<double>());
+  path = writeScene(dir, "parallel.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/up: up must not be parallel to the view direction");
+  for (const double fov : {0.0, 180.0, -1e300}) {
+    INFO("fov " << fov);
+    scene = squares();
+    scene["camera"]["fov_degrees"] = fov;
+    path = writeScene(dir, "fov.json", scene);
+    requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                        path.string() + ":/camera/fov_degrees: fov_degrees must lie in (0, 180)");
+  }
   CHECK_FALSE(fs::exists(dir / "out.png"));
 }
 
