@@ -5,6 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "solver/analysis/evaluation_grid.h"
+#include "solver/scene/scene_loader.h"
 #include "tests/cli_checks.h"
 #include "tests/sample_report.h"
 
@@ -66,6 +68,53 @@ TEST_CASE("against a black reference flicker is finite: 1 where the solution cha
   const double flicker = readJson(solve)["accuracy"]["flicker"];
   CHECK(flicker > 0);
   CHECK(flicker <= 1);
+}
+
+// Flicker's f_j^2 (docs/spec-extensions.md section 5) of grid values `b` against a reference
+// that stands still at `r`, summed over the consecutive frames of `b`: sum w |b_j+1 - b_j|^2 /
+// sum w |r|^2 over the non-emitting points.
+double stillReferenceFlicker(const EvaluationGrid& grid, const json& b, const json& r) {
+  // The values are single-precision radiosity, written as the shortest decimals of the floats.
+  const auto at = [](const json& values, size_t c) { return double(values[c].get<float>()); };
+  double sumOfSquares = 0;
+  for (size_t j = 0; j + 1 < b.size(); ++j) {
+    double change = 0, norm = 0;
+    for (size_t i = 0; i < grid.points().size(); ++i) {
+      if (grid.points()[i].emits) continue;
+      for (size_t c = 3 * i; c < 3 * i + 3; ++c) {
+        const double d = at(b[j + 1], c) - at(b[j], c);
+        change += grid.points()[i].weight * d * d;
+        norm += grid.points()[i].weight * at(r, c) * at(r, c);
+      }
+    }
+    sumOfSquares += change / norm;
+  }
+  return std::sqrt(sumOfSquares / double(b.size() - 1));
+}
+
+TEST_CASE("where the reference stands still flicker is the solution's change relative to it",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path moving = makeReference(dir, "reference.json");
+  // Every frame holds frame 0's values: the reference's change is 0 at every pair.
+  const fs::path still = edited(moving, dir, "still.json", [](json& j) {
+    for (json& frame : j["radiosity"]) frame = j["radiosity"][0];
+  });
+  const fs::path sweep = dir / "sweep.json";
+  requireSuccess(sweepAgainst(still) + " --modes static" + kCoarse + " --report " + quoted(sweep),
+                 dir);
+  // At the reference's own settings the solution is the moving reference to the bit.
+  const json original = readJson(moving);
+  const EvaluationGrid grid =
+      EvaluationGrid::withSpacing(loadScene(kBlocker), original["grid"]["spacing_m"]);
+  const double expected =
+      stillReferenceFlicker(grid, original["radiosity"], original["radiosity"][0]);
+  REQUIRE(expected > 0);  // the blocker's shadow comes and goes
+  CHECK(readJson(sweep)["runs"][0]["flicker"].get<double>() == Approx(expected).epsilon(1e-12));
+  // Against the unedited reference the same solution's changes are the reference's own.
+  requireSuccess(sweepAgainst(moving) + " --modes static" + kCoarse + " --report " + quoted(sweep),
+                 dir);
+  CHECK(readJson(sweep)["runs"][0]["flicker"] == 0.0);
 }
 
 TEST_CASE("an unconverged reference is used with a warning, and the reports say so",
