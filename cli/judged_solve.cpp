@@ -46,8 +46,9 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
   if (!reference.converged)
     std::cerr << "warning: " << path
               << ": the reference did not converge (a frame of it or of its self-error's solves "
-                 "stopped at --max-iterations): errors against it are not errors against the "
-                 "converged answer; the report says \"converged\": false under \"reference\"\n";
+                 "stopped before converging): errors against it are not errors against the "
+                 "converged answer, and its self-error does not bound its own error; the report "
+                 "says \"converged\": false under \"reference\"\n";
 }
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {

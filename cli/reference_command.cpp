@@ -13,6 +13,7 @@
 #include "solver/report/reference_report.h"
 #include "solver/scene/placement.h"
 #include "solver/util/error.h"
+#include "solver/util/format.h"
 #include "solver/util/timer.h"
 
 namespace strad {
@@ -137,9 +138,13 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
   r.selfError = self.error;
   r.smoothSelfError = self.smoothError;
   r.coarsestError = errorAgainstReference(grid, r.samples, coarsest).error;
+  // Solves cut short alike can agree however far they are from converged (all stopped before
+  // refining, they are 0 apart): the self-error then bounds nothing.
   if (!r.converged)
-    std::cerr << "warning: a frame of the reference or of its self-error's solves stopped at "
-                 "--max-iterations before converging; the reference says \"converged\": false\n";
+    std::cerr << "warning: a frame of the reference or of its self-error's solves stopped before "
+                 "converging (at --max-iterations, or where single precision stalls short of "
+                 "--tolerance): the reference says \"converged\": false, and its self-error ("
+              << formatNumber(100 * r.selfErrorMax()) << " %) does not bound its own error\n";
   return r;
 }
 

@@ -120,13 +120,22 @@ TEST_CASE("where the reference stands still flicker is the solution's change rel
 TEST_CASE("an unconverged reference is used with a warning, and the reports say so",
           "[reference][hostile]") {
   TempDir dir;
-  const fs::path reference = makeReference(dir, "reference.json", " --max-iterations 1");
+  const fs::path reference = dir / "reference.json";
+  const Run made = requireSuccess("reference '" + kBlocker + "' --stride 1" + kCoarse +
+                                      " --max-iterations 1 --report " + quoted(reference),
+                                  dir);
   REQUIRE(readJson(reference)["converged"] == false);
+  // Its solves all stopped before refining, so they agree: a self-error of 0 that bounds nothing.
+  CHECK(readJson(reference)["self_error"]["max_rel_rms"] == 0.0);
+  CHECK(made.err.find("warning: a frame of the reference or of its self-error's solves stopped "
+                      "before converging") != std::string::npos);
+  CHECK(made.err.find("its self-error (0 %) does not bound its own error") != std::string::npos);
   const fs::path sweep = dir / "sweep.json";
   const Run swept = requireSuccess(
       sweepAgainst(reference) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
   CHECK(swept.err.find("warning: " + reference.string() + ": the reference did not converge") !=
         std::string::npos);
+  CHECK(swept.err.find("its self-error does not bound its own error") != std::string::npos);
   CHECK(readJson(sweep)["reference"]["converged"] == false);
   const fs::path solve = dir / "solve.json";
   const Run solved = requireSuccess("solve '" + kBlocker + "' --mode static --reference " +
@@ -135,11 +144,27 @@ TEST_CASE("an unconverged reference is used with a warning, and the reports say 
   CHECK(solved.err.find("the reference did not converge") != std::string::npos);
   CHECK(readJson(solve)["accuracy"]["reference"]["converged"] == false);
   // A converged one says so too, without the warning.
+  // Stalled at single precision short of a tolerance finer than a float can certify: not
+  // converged either, and said so for that reason.
+  const fs::path stalled = dir / "stalled.json";
+  const Run stalledRun = requireSuccess("reference '" + kBlocker + "' --stride 1" + kCoarse +
+                                            " --tolerance 1e-12 --report " + quoted(stalled),
+                                        dir);
+  CHECK(readJson(stalled)["converged"] == false);
+  CHECK(stalledRun.err.find("where single precision stalls short of --tolerance") !=
+        std::string::npos);
   const fs::path converged = makeReference(dir, "converged.json");
   const Run quiet = requireSuccess(
       sweepAgainst(converged) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
   CHECK(quiet.err.find("did not converge") == std::string::npos);
   CHECK(readJson(sweep)["reference"]["converged"] == true);
+  // Every reference strad wrote says whether it converged: one that does not is refused.
+  const fs::path unsaid =
+      edited(converged, dir, "unsaid.json", [](json& j) { j.erase("converged"); });
+  requireBadInput(sweepAgainst(unsaid) + " --modes static" + kCoarse,
+                  unsaid.string() + ":/converged: missing required key", dir);
+  requireBadInput("solve '" + kBlocker + "' --mode static --reference " + quoted(unsaid) + kCoarse,
+                  unsaid.string() + ":/converged: missing required key", dir);
 }
 
 TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field or the flag",
