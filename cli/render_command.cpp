@@ -131,7 +131,7 @@ int runRenderCommand(const Arguments& arguments) {
                                   " in the file name when --frame lists several frames");
   for (int frame : frames) checkReportDestination(framePath(destination, frame));
 
-  const Scene scene = loadScene(scenePath);
+  const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
   for (int frame : frames) checkNotAnInput(framePath(destination, frame), scene.sourceFiles);
   if (!scene.camera) throw InputError(scenePath, "the scene has no camera to render from");
   try {

@@ -163,7 +163,7 @@ void solveAndReport(const std::string& scenePath, const SolverSettings& settings
                     const std::string& destination, const ReportMaker& makeReport, int indent) {
   checkReportDestination(destination);
   const RunInfo run = collectRunInfo();
-  const Scene scene = loadScene(scenePath);
+  const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
   if (destination != "-") checkNotAnInput(destination, scene.sourceFiles);
   const ThreadLimit threads(settings.threads);
   writeReport(makeReport(scene, {scenePath, run}), destination, indent);

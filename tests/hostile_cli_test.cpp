@@ -334,6 +334,31 @@ TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before th
   CHECK_FALSE(fs::exists(dir / "big.png"));
 }
 
+TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path scene = writeScene(dir, "s.json", squaresWithObj("mesh.obj"));
+  const fs::path mesh = dir / "mesh.obj";
+  const std::string solve = "solve " + shellArgument(scene) + " --mode static --max-memory 20M" +
+                            kCoarse + " --report " + shellArgument(dir / "r.json");
+  // 200,000 triangles in 1.6 MB: their faces, loops and indices, estimated, pass 20 MiB.
+  std::string faces = "v 0 0.5 0\nv 0 0.5 1\nv 1 0.5 0\n";
+  for (int i = 0; i < 200000; ++i) faces += "f 1 2 3\n";
+  writeFile(mesh, faces);
+  requireOneErrorLine(runStrad(solve, dir), 3,
+                      "resource limit: OBJ file \"" + mesh.string() +
+                          "\" of 200000 faces and 3 vertices (estimated): ");
+  // 12 MiB of comments: the text and the copy tinyobjloader reads, refused before reading.
+  writeFile(mesh, std::string(12 << 20, '#'));
+  requireOneErrorLine(runStrad(solve, dir), 3,
+                      "resource limit: OBJ file \"" + mesh.string() +
+                          "\" of 12 MiB (estimated): 24 MiB, reaching the memory cap of 20 MiB");
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+  // The same scene with one triangle fits.
+  writeFile(mesh, "v 0 0.5 0\nv 0 0.5 1\nv 1 0.5 0\nf 1 2 3\n");
+  CHECK(runStrad(solve, dir).exitCode == 0);
+}
+
 TEST_CASE(
     "a reference whose grid is beyond --max-memory or edited to a tiny spacing is refused "
     "before solving",

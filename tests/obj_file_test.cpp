@@ -104,3 +104,14 @@ TEST_CASE("a scene's OBJ with an index beyond 32 bits is an error at its line", 
     CHECK(e.where() == (dir / "m.obj").string() + ":5");
   }
 }
+
+TEST_CASE("an OBJ text's vertices, faces and vertex references are counted before reading",
+          "[scene][obj][memory]") {
+  const ObjCounts counts =
+      countObjLines(kTriangle + "f 1 2 3\n  f 1/1 2/2 3/3 1\n# f 1 2 3\nvn 0 0 1\nvertex\n");
+  CHECK(counts.vertices == 3);
+  CHECK(counts.faces == 2);
+  CHECK(counts.references == 7);
+  // 2 copies of the text, 64 bytes a vertex, 48 a reference, 160 a face.
+  CHECK(estimatedObjBytes(counts, 100) == 200 + 3 * 64 + 7 * 48 + 2 * 160);
+}

@@ -10,6 +10,7 @@
 #include "solver/util/error.h"
 #include "solver/util/format.h"
 #include "solver/util/input_file.h"
+#include "solver/util/memory_cap.h"
 
 namespace strad {
 
@@ -137,7 +138,34 @@ class ObjScanner {
   int largestIndexLine_ = 0;
 };
 
+// Per vertex, vertex reference and face: the scanner's double-precision position and
+// tinyobjloader's floats and weight; its index and the loop's position; its face counts, the
+// loop and the scene's Face, each with room for a vector's growth.
+constexpr uint64_t kBytesPerVertex = 64, kBytesPerReference = 48, kBytesPerFace = 160;
+
+// The text twice: as read, and the stream tinyobjloader reads it from.
+uint64_t textCopiesBytes(uint64_t textBytes) {
+  return 2 * textBytes;
+}
+
 }  // namespace
+
+ObjCounts countObjLines(std::string_view text) {
+  ObjCounts counts;
+  for (size_t start = 0; start <= text.size();) {
+    const size_t end = std::min(text.find('\n', start), text.size());
+    const std::vector<std::string_view> words = wordsOf(text.substr(start, end - start));
+    if (!words.empty() && words[0] == "v") ++counts.vertices;
+    if (!words.empty() && words[0] == "f") ++counts.faces, counts.references += words.size() - 1;
+    start = end + 1;
+  }
+  return counts;
+}
+
+uint64_t estimatedObjBytes(const ObjCounts& counts, uint64_t textBytes) {
+  return textCopiesBytes(textBytes) + counts.vertices * kBytesPerVertex +
+         counts.references * kBytesPerReference + counts.faces * kBytesPerFace;
+}
 
 std::vector<Vec3> readObjVertices(std::string_view text, const std::string& file) {
   ObjScanner scanner(file);
@@ -150,14 +178,22 @@ std::vector<Vec3> readObjVertices(std::string_view text, const std::string& file
   return scanner.finish();
 }
 
-ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at) {
+ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at, uint64_t capBytes,
+                    uint64_t heldBytes) {
   const std::string name = inQuotes(path.string());
   ObjFile obj;
   try {
-    obj.bytes = readInputFile(path);
+    obj.bytes = readInputFile(path, [&](uint64_t size) {
+      enforceMemoryCap(capBytes, heldBytes + textCopiesBytes(size),
+                       "OBJ file " + name + " of " + formatBytes(size) + " (estimated)");
+    });
   } catch (const InputError& e) {
     at.fail("OBJ file " + name + " " + e.what());
   }
+  const ObjCounts counts = countObjLines(obj.bytes);
+  enforceMemoryCap(capBytes, heldBytes + estimatedObjBytes(counts, obj.bytes.size()),
+                   "OBJ file " + name + " of " + std::to_string(counts.faces) + " faces and " +
+                       std::to_string(counts.vertices) + " vertices (estimated)");
   const std::vector<Vec3> vertices = readObjVertices(obj.bytes, path.string());
 
   tinyobj::attrib_t attrib;

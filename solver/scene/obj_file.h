@@ -24,9 +24,23 @@ struct ObjFile {
   std::vector<std::vector<Vec3>> loops;  // its faces in file order, each its vertex positions
 };
 
+// What an OBJ text's lines become: its "v" lines, its "f" lines and their vertex references.
+struct ObjCounts {
+  uint64_t vertices = 0, faces = 0, references = 0;
+};
+ObjCounts countObjLines(std::string_view text);
+
+// The bytes reading an OBJ file of `counts` takes at its peak and the scene's faces keep,
+// `textBytes` its size (estimated from measurements: 1.6 GB for 5 million triangles).
+uint64_t estimatedObjBytes(const ObjCounts& counts, uint64_t textBytes);
+
 // The OBJ file at `path` (readInputFile): tinyobjloader reads the faces, readObjVertices checks
 // the text and gives the positions. Throws InputError at `at` for a file that is missing, not a
 // regular file, too large, unreadable or without faces, and at file:line for a bad line.
-ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at);
+// Throws ResourceError (enforceMemoryCap) when `heldBytes` (what the scene holds already) and
+// the file's estimated bytes reach `capBytes` (0: no cap), checked before the text is read and
+// again, with its lines counted, before anything is built from it.
+ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at, uint64_t capBytes = 0,
+                    uint64_t heldBytes = 0);
 
 }  // namespace strad

@@ -59,9 +59,14 @@ Vec3 boundedVec3(const JsonCursor& c, const std::string& what) {
 
 class SceneReader {
  public:
-  // `hash` holds the scene text's hash; the reader adds the OBJ files' bytes to it.
-  SceneReader(const std::string& origin, std::filesystem::path directory, ContentHash& hash)
-      : origin_(origin), directory_(std::move(directory)), hash_(hash) {}
+  // `hash` holds the scene text's hash; the reader adds the OBJ files' bytes to it. OBJ files
+  // are read within `maxMemoryBytes` (0: no cap).
+  SceneReader(const std::string& origin, std::filesystem::path directory, ContentHash& hash,
+              uint64_t maxMemoryBytes)
+      : origin_(origin),
+        directory_(std::move(directory)),
+        hash_(hash),
+        maxMemoryBytes_(maxMemoryBytes) {}
 
   Scene read(const JsonCursor& root);
 
@@ -90,6 +95,7 @@ class SceneReader {
   const std::string& origin_;
   std::filesystem::path directory_;
   ContentHash& hash_;
+  uint64_t maxMemoryBytes_;
   Scene scene_;
   std::map<std::string, uint32_t, std::less<>> materialIndex_;
   std::map<std::string, std::string, std::less<>> objectPointerByName_;
@@ -246,7 +252,9 @@ void SceneReader::readShape(const JsonCursor& shape, const JsonCursor& object) {
     const JsonCursor path = shape["path"];
     const uint32_t material = objectMaterial(object);
     const std::filesystem::path file = directory_ / path.string();
-    const ObjFile obj = readObjFile(file, path);
+    // The faces read so far stay: an OBJ file's estimate comes on top of them.
+    const ObjFile obj =
+        readObjFile(file, path, maxMemoryBytes_, scene_.faces.size() * sizeof(Face));
     hash_.addPart(obj.bytes);
     scene_.sourceFiles.push_back(file);
     for (std::size_t i = 0; i < obj.loops.size(); ++i)
@@ -353,7 +361,8 @@ void SceneReader::addFace(std::span<const Vec3> loop, uint32_t material, const J
 
 }  // namespace
 
-Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
+Scene parseScene(const std::string& text, const std::filesystem::path& origin,
+                 uint64_t maxMemoryBytes) {
   const std::string file = origin.string();
   try {
     const json document = parseJson(text, file);
@@ -361,7 +370,8 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     // references of such scenes, named by their hash, stay theirs.
     ContentHash hash;
     hash.add(text);
-    Scene scene = SceneReader(file, origin.parent_path(), hash).read(JsonCursor(document, file));
+    Scene scene = SceneReader(file, origin.parent_path(), hash, maxMemoryBytes)
+                      .read(JsonCursor(document, file));
     scene.contentHash = hash.hex();
     return scene;
   } catch (const json::exception& e) {
@@ -370,10 +380,10 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
   }
 }
 
-Scene loadScene(const std::filesystem::path& path) {
+Scene loadScene(const std::filesystem::path& path, uint64_t maxMemoryBytes) {
   if (path == "-")
     throw InputError("-", "a scene is read from its file, not from stdin: give the file's path");
-  Scene scene = parseScene(readInputFile(path), path);
+  Scene scene = parseScene(readInputFile(path), path, maxMemoryBytes);
   scene.sourceFiles.insert(scene.sourceFiles.begin(), path);
   return scene;
 }

@@ -31,7 +31,8 @@ struct Descriptor {
 
 }  // namespace
 
-std::string readInputFile(const std::filesystem::path& path) {
+std::string readInputFile(const std::filesystem::path& path,
+                          const std::function<void(uint64_t)>& beforeReading) {
   const std::string where = path.string();
   // Non-blocking, so that opening a FIFO does not wait for a writer; the file's kind is then
   // read from the descriptor itself, not from a name that could change in between.
@@ -48,6 +49,7 @@ std::string readInputFile(const std::filesystem::path& path) {
     throw InputError(where, std::string("is ") + kindOf(status.st_mode) + ", not a regular file");
   if (uint64_t(status.st_size) > kMaxInputFileBytes)
     throw InputError(where, "is larger than the 1 GiB an input may have");
+  if (beforeReading) beforeReading(uint64_t(status.st_size));
   std::string bytes;
   bytes.resize(size_t(status.st_size));
   size_t done = 0;

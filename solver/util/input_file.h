@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace strad {
@@ -17,6 +18,10 @@ inline constexpr uint64_t kMaxInputFileBytes = uint64_t(1) << 30;
 // opened, is not a regular file (a directory, a FIFO, a device, a socket), is larger than
 // kMaxInputFileBytes or cannot be read; the reason reads after the file's name ("is a FIFO,
 // not a regular file").
-std::string readInputFile(const std::filesystem::path& path);
+// `beforeReading`, when given, is called with the file's size once it is known to be a regular
+// file and before anything is allocated for it, so that a caller can refuse a file too large
+// for the memory cap before reading it.
+std::string readInputFile(const std::filesystem::path& path,
+                          const std::function<void(uint64_t)>& beforeReading = {});
 
 }  // namespace strad
