@@ -8,6 +8,7 @@
 #include "solver/report/comparison.h"
 #include "solver/report/sweep_report.h"
 #include "solver/util/atomic_file.h"
+#include "solver/util/memory_cap.h"
 
 namespace strad {
 
@@ -80,7 +81,9 @@ int runCompareCommand(const Arguments& arguments) {
   if (!commandLine.parse(arguments)) return 0;
 
   const std::vector<std::string> formats = {kReportFormat, kSweepFormat};
-  const JsonDocument base(basePath, formats), current(newPath, formats);
+  // compare takes no --max-memory: the default cap keeps a huge report from exhausting memory.
+  const JsonDocument base(basePath, formats, defaultMemoryCap()),
+      current(newPath, formats, defaultMemoryCap());
   const ReportKind kind = sameKind(base, current);
   for (const GivenLimit& limit : givenLimits)
     if (!limit.kinds.count(kind))

@@ -38,7 +38,8 @@ EvaluationGrid gridOf(const Reference& reference, const Scene& scene, uint64_t m
 LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
                                  const SolverSettings& settings)
     : file(path),
-      reference(readReference(JsonDocument(path, kReferenceFormat), scene)),
+      reference(
+          readReference(JsonDocument(path, kReferenceFormat, settings.maxMemoryBytes), scene)),
       grid(gridOf(reference, scene, settings.maxMemoryBytes)),
       summary(referenceSummaryToJson(reference, path)) {
   // Still a fixed solution to measure against, but not the converged answer errors are meant

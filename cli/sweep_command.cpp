@@ -62,8 +62,8 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
 
 // A solve report judged against the same reference (strad solve --reference) as a run.
 SweepRun readJudgedReport(const std::string& path, const Scene& scene,
-                          const LoadedReference& reference) {
-  const JsonDocument document(path, kReportFormat);
+                          const LoadedReference& reference, uint64_t maxMemoryBytes) {
+  const JsonDocument document(path, kReportFormat, maxMemoryBytes);
   const JsonCursor c = document.root();
   if (c["scene_hash"].string() != scene.contentHash)
     c["scene_hash"].fail("is not the scene's (" + scene.contentHash + "): a run of another scene");
@@ -86,13 +86,14 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
 }
 
 // Each run once: collecting a run twice, or two runs of the same mode and settings (all but
-// threads), is refused naming the second file.
+// threads), is refused naming the second file. Each report is read within the memory cap (the
+// default: --collect takes no --max-memory).
 std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const Scene& scene,
-                                  const LoadedReference& reference) {
+                                  const LoadedReference& reference, uint64_t maxMemoryBytes) {
   std::vector<SweepRun> runs;
   std::map<std::string, std::string> fileOf;  // by runKey
   for (const std::string& path : paths) {
-    SweepRun run = readJudgedReport(path, scene, reference);
+    SweepRun run = readJudgedReport(path, scene, reference, maxMemoryBytes);
     const auto [first, added] = fileOf.emplace(runKey(run.solution), path);
     if (!added)
       throw InputError(path + ":/settings", "the same mode and settings as " + first->second +
@@ -209,18 +210,18 @@ int runSweepCommand(const Arguments& arguments) {
   std::vector<std::string> inputs = plan.collect.value_or(std::vector<std::string>{});
   inputs.push_back(plan.referencePath);
   refuseInputAsReport(destination, inputs);
-  solveAndReport(scenePath, plan.settings, destination,
-                 [&plan](const Scene& scene, const ReportContext& context) {
-                   const LoadedReference reference(plan.referencePath, scene, plan.settings);
-                   std::vector<SweepRun> runs;
-                   if (plan.collect) {
-                     runs = collectRuns(*plan.collect, scene, reference);
-                   } else {
-                     runs = solveEveryCombination(scene, plan, reference);
-                   }
-                   return makeSweepReport(runs, reference.summary, plan.errorLevels, scene,
-                                          context);
-                 });
+  solveAndReport(
+      scenePath, plan.settings, destination,
+      [&plan](const Scene& scene, const ReportContext& context) {
+        const LoadedReference reference(plan.referencePath, scene, plan.settings);
+        std::vector<SweepRun> runs;
+        if (plan.collect) {
+          runs = collectRuns(*plan.collect, scene, reference, plan.settings.maxMemoryBytes);
+        } else {
+          runs = solveEveryCombination(scene, plan, reference);
+        }
+        return makeSweepReport(runs, reference.summary, plan.errorLevels, scene, context);
+      });
   return 0;
 }
 

@@ -359,6 +359,35 @@ TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built"
   CHECK(runStrad(solve, dir).exitCode == 0);
 }
 
+TEST_CASE("a JSON scene or reference beyond --max-memory is exit 3 as it is read",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  // A million numbers in 2 MB: their values, estimated at 32 bytes each, pass 20 MiB.
+  std::string numbers = "[0";
+  for (int i = 1; i < 1000000; ++i) numbers += ",0";
+  const fs::path big = dir / "big.json";
+  writeFile(big, numbers + "]");
+  const std::string cap =
+      " --max-memory 20M" + kCoarse + " --report " + shellArgument(dir / "r.json");
+  const std::string asReference =
+      "solve " + shellArgument(kSquares) + " --mode static --reference " + shellArgument(big) + cap;
+  for (const std::string& command :
+       {"solve " + shellArgument(big) + " --mode static" + cap, asReference}) {
+    INFO(command);
+    const Run run = runStrad(command, dir);
+    requireOneErrorLine(run, 3, "resource limit: ");
+    // Either the estimate or the resident set, whichever reaches the cap first.
+    CHECK(run.err.find("the JSON of " + big.string() + ", parsed so far (estimated): ") !=
+          std::string::npos);
+  }
+  // 24 MiB of blanks: refused before reading.
+  writeFile(big, std::string(24 << 20, ' '));
+  requireOneErrorLine(runStrad(asReference, dir), 3,
+                      "resource limit: the JSON file " + big.string() +
+                          ": 24 MiB, reaching the memory cap of 20 MiB");
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+}
+
 TEST_CASE(
     "a reference whose grid is beyond --max-memory or edited to a tiny spacing is refused "
     "before solving",

@@ -16,6 +16,7 @@
 #include "solver/hr/solve_setup.h"
 #include "solver/scene/scene_builder.h"
 #include "solver/util/error.h"
+#include "solver/util/json_cursor.h"
 #include "tests/support.h"
 
 using namespace strad;
@@ -49,6 +50,22 @@ TEST_CASE("the cap stops on accounted bytes or on the resident set, and 0 is no 
   CHECK_THROWS_AS(enforceMemoryCap(1 << 20, 0, "links"), ResourceError);
   CHECK_THROWS_WITH(enforceMemoryCap(1 << 20, 0, "links"),
                     Catch::StartsWith("the process's resident set is "));
+}
+
+TEST_CASE("a JSON document is counted as it is parsed and stops at the cap", "[memory]") {
+  // 2 million numbers: 4 MB of text and 32 bytes a value, 68 MB in all, passing 50 MiB
+  // partway (the resident set, which holds less, may reach it too: the message names both).
+  std::string text = "[0";
+  for (int i = 1; i < 2000000; ++i) text += ",0";
+  text += "]";
+  CHECK_THROWS_AS(parseJson(text, "t.json", 50 << 20), ResourceError);
+  CHECK_THROWS_WITH(parseJson(text, "t.json", 50 << 20),
+                    Catch::Contains("the JSON of t.json, parsed so far (estimated): "));
+  CHECK(parseJson(text, "t.json", 0).size() == 2000000);
+  CHECK(parseJson(text, "t.json", uint64_t(1) << 30).size() == 2000000);
+  // A string's characters count once they no longer fit inline (15).
+  CHECK(jsonStringBytes(16) - jsonStringBytes(15) == 17 + 16);
+  CHECK(jsonStringBytes(15) == jsonStringBytes(0));
 }
 
 TEST_CASE("visibility over many frames is refused before it is built when it cannot fit",

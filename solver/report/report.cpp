@@ -125,13 +125,14 @@ void checkReportDestination(const std::string& destination) {
   if (destination != "-") checkWritable(destination);
 }
 
-JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string& format)
-    : JsonDocument(path, std::vector<std::string>{format}) {}
+JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string& format,
+                           uint64_t maxMemoryBytes)
+    : JsonDocument(path, std::vector<std::string>{format}, maxMemoryBytes) {}
 
 JsonDocument::JsonDocument(const std::filesystem::path& path,
-                           const std::vector<std::string>& formats)
+                           const std::vector<std::string>& formats, uint64_t maxMemoryBytes)
     : file_(path.string()) {
-  json_ = parseJson(readInputFile(path), file_);
+  json_ = readJsonFile(path, file_, maxMemoryBytes);
   const JsonCursor root = this->root();
   if (!json_.is_object()) root.fail("not a JSON object");
   const std::string& found = root["format"].string();

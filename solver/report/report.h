@@ -60,10 +60,12 @@ void checkReportDestination(const std::string& destination);
 class JsonDocument {
  public:
   // Strict JSON (JsonCursor's parseJson) with "format": `format` (or one of `formats`), read
-  // from a regular file (readInputFile); throws InputError naming the file (and a JSON pointer)
-  // otherwise.
-  JsonDocument(const std::filesystem::path& path, const std::string& format);
-  JsonDocument(const std::filesystem::path& path, const std::vector<std::string>& formats);
+  // from a regular file (readJsonFile); throws InputError naming the file (and a JSON pointer)
+  // otherwise, and ResourceError when the document reaches `maxMemoryBytes` (0: no cap).
+  JsonDocument(const std::filesystem::path& path, const std::string& format,
+               uint64_t maxMemoryBytes = 0);
+  JsonDocument(const std::filesystem::path& path, const std::vector<std::string>& formats,
+               uint64_t maxMemoryBytes = 0);
   JsonDocument(const JsonDocument&) = delete;
   JsonDocument& operator=(const JsonDocument&) = delete;
 

@@ -148,6 +148,11 @@ uint64_t textCopiesBytes(uint64_t textBytes) {
   return 2 * textBytes;
 }
 
+// enforceMemoryCap from kUncheckedInputBytes on.
+void checkObjBytes(uint64_t capBytes, uint64_t bytes, const std::string& what) {
+  if (bytes >= kUncheckedInputBytes) enforceMemoryCap(capBytes, bytes, what);
+}
+
 }  // namespace
 
 ObjCounts countObjLines(std::string_view text) {
@@ -184,16 +189,16 @@ ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at, uin
   ObjFile obj;
   try {
     obj.bytes = readInputFile(path, [&](uint64_t size) {
-      enforceMemoryCap(capBytes, heldBytes + textCopiesBytes(size),
-                       "OBJ file " + name + " of " + formatBytes(size) + " (estimated)");
+      checkObjBytes(capBytes, heldBytes + textCopiesBytes(size),
+                    "OBJ file " + name + " of " + formatBytes(size) + " (estimated)");
     });
   } catch (const InputError& e) {
     at.fail("OBJ file " + name + " " + e.what());
   }
   const ObjCounts counts = countObjLines(obj.bytes);
-  enforceMemoryCap(capBytes, heldBytes + estimatedObjBytes(counts, obj.bytes.size()),
-                   "OBJ file " + name + " of " + std::to_string(counts.faces) + " faces and " +
-                       std::to_string(counts.vertices) + " vertices (estimated)");
+  checkObjBytes(capBytes, heldBytes + estimatedObjBytes(counts, obj.bytes.size()),
+                "OBJ file " + name + " of " + std::to_string(counts.faces) + " faces and " +
+                    std::to_string(counts.vertices) + " vertices (estimated)");
   const std::vector<Vec3> vertices = readObjVertices(obj.bytes, path.string());
 
   tinyobj::attrib_t attrib;

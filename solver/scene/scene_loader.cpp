@@ -365,7 +365,7 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin,
                  uint64_t maxMemoryBytes) {
   const std::string file = origin.string();
   try {
-    const json document = parseJson(text, file);
+    const json document = parseJson(text, file, maxMemoryBytes);
     // Of the text alone when the scene reads no OBJ file, as before OBJ files counted: the
     // references of such scenes, named by their hash, stay theirs.
     ContentHash hash;
@@ -383,7 +383,8 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin,
 Scene loadScene(const std::filesystem::path& path, uint64_t maxMemoryBytes) {
   if (path == "-")
     throw InputError("-", "a scene is read from its file, not from stdin: give the file's path");
-  Scene scene = parseScene(readInputFile(path), path, maxMemoryBytes);
+  Scene scene = parseScene(readInputFile(path, jsonTextCheck(path.string(), maxMemoryBytes)), path,
+                           maxMemoryBytes);
   scene.sourceFiles.insert(scene.sourceFiles.begin(), path);
   return scene;
 }

@@ -6,6 +6,9 @@
 #include <set>
 
 #include "solver/util/error.h"
+#include "solver/util/format.h"
+#include "solver/util/input_file.h"
+#include "solver/util/memory_cap.h"
 
 namespace strad {
 
@@ -56,28 +59,78 @@ static std::string withoutExceptionId(const std::string& message) {
   return message;
 }
 
+// A heap string's characters beyond the 15 a std::string holds inline, with malloc's header.
+static uint64_t heapCharacters(size_t length) {
+  return length > 15 ? length + 1 + 16 : 0;
+}
+
+uint64_t jsonValueBytes() {
+  return 32;
+}
+uint64_t jsonStringBytes(size_t length) {
+  return jsonValueBytes() + 48 + heapCharacters(length);
+}
+uint64_t jsonObjectBytes() {
+  return jsonValueBytes() + 64;
+}
+uint64_t jsonArrayBytes() {
+  return jsonValueBytes() + 32;
+}
+uint64_t jsonKeyBytes(size_t length) {
+  return 96 + 80 + 2 * heapCharacters(length);
+}
+
 namespace {
+
+// The estimated bytes of a document being built, checked against the memory cap each time they
+// grow by kUncheckedInputBytes (memory_cap.h), so that a large input stops at --max-memory rather
+// than at the machine's end of memory.
+class ParseBudget {
+ public:
+  ParseBudget(uint64_t capBytes, uint64_t textBytes, const std::string& file)
+      : capBytes_(capBytes), accounted_(textBytes), file_(file) {}
+
+  void add(uint64_t bytes) {
+    accounted_ += bytes;
+    if (capBytes_ == 0 || accounted_ < nextCheck_) return;
+    nextCheck_ = accounted_ + kUncheckedInputBytes;
+    enforceMemoryCap(capBytes_, accounted_, "the JSON of " + file_ + ", parsed so far (estimated)");
+  }
+
+ private:
+  uint64_t capBytes_, accounted_, nextCheck_ = kUncheckedInputBytes;
+  const std::string& file_;
+};
 
 // nlohmann's own DOM builder, watched to know the JSON pointer of the value being read, so
 // that a parse error can say where in the document it is and not just at which byte.
 class LocatingDomBuilder {
  public:
-  LocatingDomBuilder(json& result, const std::string& file) : dom_(result, false), file_(file) {}
+  LocatingDomBuilder(json& result, const std::string& file, ParseBudget& budget)
+      : dom_(result, false), file_(file), budget_(budget) {}
 
-  bool null() { return valueDone(dom_.null()); }
-  bool boolean(bool b) { return valueDone(dom_.boolean(b)); }
-  bool number_integer(json::number_integer_t n) { return valueDone(dom_.number_integer(n)); }
-  bool number_unsigned(json::number_unsigned_t n) { return valueDone(dom_.number_unsigned(n)); }
+  bool null() { return scalar(dom_.null()); }
+  bool boolean(bool b) { return scalar(dom_.boolean(b)); }
+  bool number_integer(json::number_integer_t n) { return scalar(dom_.number_integer(n)); }
+  bool number_unsigned(json::number_unsigned_t n) { return scalar(dom_.number_unsigned(n)); }
   bool number_float(json::number_float_t x, const json::string_t& s) {
-    return valueDone(dom_.number_float(x, s));
+    return scalar(dom_.number_float(x, s));
   }
-  bool string(json::string_t& s) { return valueDone(dom_.string(s)); }
-  bool binary(json::binary_t& b) { return valueDone(dom_.binary(b)); }
+  bool string(json::string_t& s) {
+    budget_.add(jsonStringBytes(s.size()));
+    return valueDone(dom_.string(s));
+  }
+  bool binary(json::binary_t& b) {
+    budget_.add(jsonStringBytes(b.size()));
+    return valueDone(dom_.binary(b));
+  }
   bool start_object(std::size_t n) {
+    budget_.add(jsonObjectBytes());
     containers_.push_back({});
     return dom_.start_object(n);
   }
   bool key(json::string_t& k) {
+    budget_.add(jsonKeyBytes(k.size()));
     Container& object = containers_.back();
     object.key = k;
     // nlohmann keeps the last of repeated keys; a scene or report that repeats one is a
@@ -90,6 +143,7 @@ class LocatingDomBuilder {
     return valueDone(dom_.end_object());
   }
   bool start_array(std::size_t n) {
+    budget_.add(jsonArrayBytes());
     Container array;
     array.isArray = true;
     containers_.push_back(array);
@@ -121,6 +175,11 @@ class LocatingDomBuilder {
     return pointer.empty() ? file_ : file_ + ":" + pointer;
   }
 
+  bool scalar(bool ok) {
+    budget_.add(jsonValueBytes());
+    return valueDone(ok);
+  }
+
   bool valueDone(bool ok) {
     if (!containers_.empty() && containers_.back().isArray) ++containers_.back().index;
     return ok;
@@ -128,16 +187,30 @@ class LocatingDomBuilder {
 
   nlohmann::detail::json_sax_dom_parser<json> dom_;
   const std::string& file_;
+  ParseBudget& budget_;
   std::vector<Container> containers_;
 };
 
 }  // namespace
 
-json parseJson(const std::string& text, const std::string& file) {
+json parseJson(const std::string& text, const std::string& file, uint64_t maxMemoryBytes) {
   json result;
-  LocatingDomBuilder builder(result, file);
+  ParseBudget budget(maxMemoryBytes, text.size(), file);
+  LocatingDomBuilder builder(result, file, budget);
   if (!json::sax_parse(text, &builder)) throw InputError(file, "not valid JSON");
   return result;
+}
+
+std::function<void(uint64_t)> jsonTextCheck(const std::string& file, uint64_t maxMemoryBytes) {
+  return [file, maxMemoryBytes](uint64_t size) {
+    if (size >= kUncheckedInputBytes)
+      enforceMemoryCap(maxMemoryBytes, size, "the JSON file " + file);
+  };
+}
+
+json readJsonFile(const std::filesystem::path& path, const std::string& file,
+                  uint64_t maxMemoryBytes) {
+  return parseJson(readInputFile(path, jsonTextCheck(file, maxMemoryBytes)), file, maxMemoryBytes);
 }
 
 JsonCursor::JsonCursor(const json& value, const std::string& file, std::string pointer)

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,8 +20,32 @@
 namespace strad {
 
 // Parses strict JSON. A syntax error or a number that overflows to infinity throws InputError
-// naming `file` and the JSON pointer of the value being read when it happened.
-nlohmann::json parseJson(const std::string& text, const std::string& file);
+// naming `file` and the JSON pointer of the value being read when it happened. The document's
+// bytes are estimated as it is built (jsonValueBytes and the like) and, from 1 MiB on
+// (kUncheckedInputBytes), checked
+// against the memory cap `maxMemoryBytes` (--max-memory; 0: no cap), throwing ResourceError.
+nlohmann::json parseJson(const std::string& text, const std::string& file,
+                         uint64_t maxMemoryBytes = 0);
+
+// readInputFile's check of a JSON file of 1 MiB or more: its text against the cap, before it
+// is read.
+std::function<void(uint64_t)> jsonTextCheck(const std::string& file, uint64_t maxMemoryBytes);
+
+// The JSON file at `path` (readInputFile, with jsonTextCheck), parsed as parseJson; `file`
+// names it in errors.
+nlohmann::json readJsonFile(const std::filesystem::path& path, const std::string& file,
+                            uint64_t maxMemoryBytes = 0);
+
+// Bytes a parsed document holds for each value and what comes with it, from measurements with
+// nlohmann 3.11 (20 million numbers in an array: 32 bytes each, 16 per value with room for the
+// vector's growth; 13 million empty objects: 94 each): a value, a string (its heap object and
+// the characters beyond the 15 held inline), an object, an array, and an object's key (its map
+// node with the key and value, and the parser's own copy, kept to refuse a repeated key).
+uint64_t jsonValueBytes();
+uint64_t jsonStringBytes(size_t length);
+uint64_t jsonObjectBytes();
+uint64_t jsonArrayBytes();
+uint64_t jsonKeyBytes(size_t length);
 
 class JsonCursor {
  public:

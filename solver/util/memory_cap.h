@@ -17,6 +17,11 @@ uint64_t residentSetBytes();
 // solve allocates between two checks (one round of refinement: its new links and elements).
 uint64_t defaultMemoryCap();
 
+// Inputs (JSON documents, OBJ files) estimated below this are not checked as they are read:
+// every report, reference and scene of strad's own is, and the resident set's check would stop
+// one under a cap meant for what comes after reading it.
+inline constexpr uint64_t kUncheckedInputBytes = uint64_t(1) << 20;
+
 // "1.5 GiB", "300 MiB", "12 KiB", "512 bytes".
 std::string formatBytes(uint64_t bytes);
 
