@@ -2,6 +2,7 @@
 // and switches, with the help text generated from the same declarations so they cannot drift.
 #pragma once
 
+#include <algorithm>
 #include <climits>
 #include <cstdint>
 #include <functional>
@@ -88,6 +89,19 @@ auto parseList(const std::string& flag, const std::string& text, Parse parseItem
     if (comma == std::string::npos) return items;
     begin = comma + 1;
   }
+}
+
+// A list (parseList) whose items are each given once: an item given twice throws
+// InputError(flag, "ITEM is given twice: " + why), `show` writing the item. A repeat is a slip
+// on the command line, refused rather than done twice.
+template <typename Parse, typename Show>
+auto parseDistinctList(const std::string& flag, const std::string& text, Parse parseItem, Show show,
+                       const std::string& why) {
+  const auto items = parseList(flag, text, parseItem);
+  for (auto item = items.begin(); item != items.end(); ++item)
+    if (std::find(items.begin(), item, *item) != item)
+      throw InputError(flag, show(*item) + " is given twice: " + why);
+  return items;
 }
 
 }  // namespace strad

@@ -74,7 +74,10 @@ int runLifetimesCommand(const Arguments& arguments) {
           "visibly change the image; larger values count slowly changing indirect light as "
           "constant)",
       [&energyThresholds](const std::string& v) {
-        energyThresholds = parseList("--energy-threshold", v, parseNonNegativeNumber);
+        energyThresholds = parseDistinctList(
+            "--energy-threshold", v, parseNonNegativeNumber,
+            [](double x) { return formatNumber(x); },
+            "each threshold is computed once, and compare matches thresholds by value");
       });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;

@@ -65,10 +65,13 @@ int runRenderCommand(const Arguments& arguments) {
                         "the frame to render, 0 to frames - 1, or a comma-separated list of "
                         "frames (required)",
                         [&frames](const std::string& v) {
-                          frames = parseList("--frame", v,
-                                             [](const std::string& flag, const std::string& item) {
-                                               return parseInteger(flag, item, 0);
-                                             });
+                          frames = parseDistinctList(
+                              "--frame", v,
+                              [](const std::string& flag, const std::string& item) {
+                                return parseInteger(flag, item, 0);
+                              },
+                              [](int k) { return std::to_string(k); },
+                              "each frame is rendered once, to its own file");
                         });
   commandLine.addOption("--out", "FILE",
                         "the PNG to write, whole or not at all (required); with several "

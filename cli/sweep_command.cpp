@@ -106,16 +106,11 @@ std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const S
   return runs;
 }
 
-// A list flag's items (parseList), each once: a sweep solves or collects each combination once,
-// so an item given twice is refused, naming the flag and the item (`show` writes it).
+// A list flag's items, each once (parseDistinctList): a sweep solves or collects each
+// combination once.
 template <typename Parse, typename Show>
-auto parseDistinctList(const std::string& flag, const std::string& text, Parse parseItem,
-                       Show show) {
-  const auto items = parseList(flag, text, parseItem);
-  for (auto item = items.begin(); item != items.end(); ++item)
-    if (std::find(items.begin(), item, *item) != item)
-      throw InputError(flag, show(*item) + " is given twice: a sweep runs each item once");
-  return items;
+auto parseSweptList(const std::string& flag, const std::string& text, Parse parseItem, Show show) {
+  return parseDistinctList(flag, text, parseItem, show, "a sweep runs each item once");
 }
 
 // The flags --collect goes with; the others set how runs are solved, which it does not do.
@@ -151,32 +146,31 @@ int runSweepCommand(const Arguments& arguments) {
   const auto itself = [](const std::string& item) { return item; };
   commandLine.addOption(
       "--modes", "LIST", "static, spacetime or both (default static,spacetime)",
-      [&](const std::string& v) { plan.modes = parseDistinctList("--modes", v, parseMode, name); });
+      [&](const std::string& v) { plan.modes = parseSweptList("--modes", v, parseMode, name); });
   commandLine.addOption(
       "--eps", "LIST",
       epsHelp() + "; the values to sweep, each >= 0, each once (default " + epsDefaultHelp() + ")",
       [&](const std::string& v) {
-        plan.eps = parseDistinctList("--eps", v, parseNonNegativeNumber, number);
+        plan.eps = parseSweptList("--eps", v, parseNonNegativeNumber, number);
       });
   commandLine.addOption("--min-area", "LIST",
                         "smallest element areas to sweep, m^2, each > 0, each once (default: the "
                         "default fraction of the scene's total area, --min-area-fraction's)",
                         [&](const std::string& v) {
                           plan.minAreas =
-                              parseDistinctList("--min-area", v, parsePositiveNumber, number);
+                              parseSweptList("--min-area", v, parsePositiveNumber, number);
                         });
-  commandLine.addOption("--oracle", "LIST",
-                        "oracles to sweep, among " + oracleNames() + ", each once (default " +
-                            SolverSettings{}.oracle + ")",
-                        [&](const std::string& v) {
-                          plan.oracles = parseDistinctList("--oracle", v, oracle, itself);
-                        });
+  commandLine.addOption(
+      "--oracle", "LIST",
+      "oracles to sweep, among " + oracleNames() + ", each once (default " +
+          SolverSettings{}.oracle + ")",
+      [&](const std::string& v) { plan.oracles = parseSweptList("--oracle", v, oracle, itself); });
   commandLine.addOption("--time-basis", "LIST",
                         "time bases to sweep, among " + commaList(timeBasisNames()) +
                             ", each once (default " +
                             std::string(timeBasisName(SolverSettings{}.timeBasis)) + ")",
                         [&](const std::string& v) {
-                          plan.timeBases = parseDistinctList(
+                          plan.timeBases = parseSweptList(
                               "--time-basis", v,
                               [](const std::string& flag, const std::string& item) {
                                 return parseChoice(flag, item, timeBasisNames());
@@ -188,15 +182,13 @@ int runSweepCommand(const Arguments& arguments) {
                         "equal-error speedup, besides the static default run's (default 0.05,0.1)",
                         [&](const std::string& v) {
                           plan.errorLevels =
-                              parseDistinctList("--error-levels", v, parsePositiveNumber, number);
+                              parseSweptList("--error-levels", v, parsePositiveNumber, number);
                         });
   commandLine.addOption(
       "--collect", "RUN[,RUN...]",
       "assemble the sweep from these solve reports (strad solve --reference FILE), each once, "
       "instead of solving; only with --reference, --error-levels and --report",
-      [&](const std::string& v) {
-        plan.collect = parseDistinctList("--collect", v, text, itself);
-      });
+      [&](const std::string& v) { plan.collect = parseSweptList("--collect", v, text, itself); });
   addReportOption(commandLine, &destination);
   addConvergenceOptions(commandLine, &plan.settings);
   if (!commandLine.parse(arguments)) return 0;

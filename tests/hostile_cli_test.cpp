@@ -334,6 +334,24 @@ TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before th
   CHECK_FALSE(fs::exists(dir / "big.png"));
 }
 
+TEST_CASE("lifetimes thresholds and rendered frames given twice are refused, by value",
+          "[cli][hostile]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  requireOneErrorLine(
+      runStrad("lifetimes " + shellArgument(kSquares) +
+                   " --energy-threshold 0.1,0.2,1e-1 --report " + shellArgument(report) + kCoarse,
+               dir),
+      2, "--energy-threshold: 0.1 is given twice: ");
+  requireOneErrorLine(runStrad("render " + shellArgument(kSquares) +
+                                   " --mode static --frame 0,00 --width 8 --height 6 --out " +
+                                   shellArgument(dir / "f{frame}.png") + kCoarse,
+                               dir),
+                      2, "--frame: 0 is given twice: ");
+  CHECK_FALSE(fs::exists(report));
+  CHECK_FALSE(fs::exists(dir / "f0.png"));
+}
+
 TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built",
           "[cli][hostile][memory]") {
   const TempDir dir;
