@@ -242,6 +242,18 @@ TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field 
     requireSuccess(compare(solve, solve) + " --max-slowdown 2 --max-radiosity-change 0.1", dir);
     requireSuccess(compare(sweep, sweep) + " --max-speedup-drop 2", dir);
   }
+  SECTION("sweeps whose reference did not converge, or does not say, compare with a note") {
+    const fs::path unconverged = edited(sweep, dir, "unconverged.json",
+                                        [](json& j) { j["reference"]["converged"] = false; });
+    const fs::path unsaid =
+        edited(sweep, dir, "unsaid.json", [](json& j) { j["reference"].erase("converged"); });
+    const Run run = requireSuccess(compare(unsaid, unconverged), dir);
+    CHECK(run.out.find("note: NEW's reference did not converge: ") != std::string::npos);
+    CHECK(run.out.find("note: BASE's sweep does not say whether its reference converged") !=
+          std::string::npos);
+    const Run converged = requireSuccess(compare(sweep, sweep), dir);
+    CHECK(converged.out.find("converge") == std::string::npos);
+  }
   SECTION("a run's provenance of the wrong type") {
     const fs::path commit =
         edited(solve, dir, "commit.json", [](json& j) { j["run"]["git_commit"] = 5; });

@@ -68,6 +68,20 @@ void compareLevels(const SweepReport& base, const SweepReport& current,
   }
 }
 
+// The verdict holds only as far as the reference is the converged answer: an unconverged one
+// is still one fixed solution both sweeps are judged against, so it is a note, not a refusal.
+void noteReferenceConvergence(const std::string& which, const SweepReport& sweep,
+                              Comparison& comparison) {
+  if (!sweep.referenceConverged)
+    comparison.notes.push_back(which +
+                               "'s sweep does not say whether its reference converged (written "
+                               "before reference.converged)");
+  else if (!*sweep.referenceConverged)
+    comparison.notes.push_back(which +
+                               "'s reference did not converge: errors against it are not errors "
+                               "against the converged answer");
+}
+
 }  // namespace
 
 Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
@@ -82,6 +96,8 @@ Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
         "differs from BASE's: errors against different references do not "
         "compare");
   Comparison comparison;
+  noteReferenceConvergence("BASE", b, comparison);
+  noteReferenceConvergence("NEW", c, comparison);
   compareLevels(b, c, limits, comparison);
   if (compareRuns(b, c, limits, comparison) == 0)
     at["runs"].fail("has none of BASE's runs (mode and settings): nothing to compare");

@@ -271,6 +271,8 @@ SweepReport readSweepReport(const JsonDocument& document) {
   const JsonCursor reference = c["reference"];
   sweep.referenceSettings = readSettings(reference["settings"]);
   sweep.referenceSelfError = readNonNegative(reference["self_error"]);
+  if (const auto converged = reference.find("converged"))
+    sweep.referenceConverged = converged->boolean();
   const size_t frames = reference["frames"].elements().size();
   if (frames == 0) reference["frames"].fail("no frame");
   for (const JsonCursor& run : c["runs"].elements()) sweep.runs.push_back(readRun(run, frames));

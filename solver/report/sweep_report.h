@@ -6,6 +6,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,8 @@ struct SweepReport {
   std::string scene, sceneHash;
   SolverSettings referenceSettings;
   double referenceSelfError = 0;
+  // reference.converged; none in sweeps written before it.
+  std::optional<bool> referenceConverged;
   std::vector<SweepRun> runs;
   std::vector<SweepLevel> levels;
 };
