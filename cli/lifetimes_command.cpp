@@ -9,10 +9,23 @@
 #include "cli/solver_options.h"
 #include "solver/analysis/link_lifetimes.h"
 #include "solver/report/lifetimes_report.h"
+#include "solver/util/memory_cap.h"
 
 namespace strad {
 
 namespace {
+
+// Throws ResourceError (enforceMemoryCap) before the analyses of `links` more links would take
+// the solver's elements and links, the frame's links and the copy an analysis merges, and every
+// threshold's runs to the cap.
+void checkAnalysisMemory(const SolverSettings& settings, const HierarchicalSolver& solver,
+                         const std::vector<LinkLifetimeAnalysis>& analyses, size_t links) {
+  uint64_t bytes = solver.bytes() + 2 * links * sizeof(FrameLink);
+  for (const LinkLifetimeAnalysis& analysis : analyses) bytes += analysis.runBytesForFrame(links);
+  enforceMemoryCap(settings.maxMemoryBytes, bytes,
+                   "the link lifetimes of " + std::to_string(links) + " links at " +
+                       std::to_string(analyses.size()) + " energy thresholds (estimated)");
+}
 
 // Solves every frame, feeding each converged frame's links to one analysis per threshold before
 // its hierarchy is freed (the links and their energies are computed once), and returns the
@@ -30,6 +43,7 @@ nlohmann::json measureLinkLifetimes(const Scene& scene, const SolverSettings& se
   const Solution solution =
       solveInMode(setup, Mode::FrameByFrame, [&](const HierarchicalSolver& solver, FrameWindow) {
         const auto start = std::chrono::steady_clock::now();
+        checkAnalysisMemory(settings, solver, analyses, solver.links().size());
         const std::vector<FrameLink> links = frameLinksOf(scene, solver);
         for (LinkLifetimeAnalysis& analysis : analyses) analysis.addFrame(links);
         analysisTime += std::chrono::steady_clock::now() - start;

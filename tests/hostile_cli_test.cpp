@@ -352,6 +352,22 @@ TEST_CASE("lifetimes thresholds and rendered frames given twice are refused, by 
   CHECK_FALSE(fs::exists(dir / "f0.png"));
 }
 
+TEST_CASE("link lifetimes at thresholds beyond --max-memory are exit 3 before they are kept",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const std::string blocker = strad::test::sceneFile("analytic/blocker-passing.json");
+  // 2,000 thresholds keep a run per link each: over 100 bytes a run, some 200 links a frame.
+  std::string thresholds = "0.0001";
+  for (int i = 2; i <= 2000; ++i) thresholds += "," + std::to_string(0.0001 * i);
+  const std::string lifetimes = "lifetimes " + shellArgument(blocker) + " --energy-threshold " +
+                                thresholds + kCoarse + " --report " + shellArgument(dir / "r.json");
+  const Run run = runStrad(lifetimes + " --max-memory 30M", dir);
+  requireOneErrorLine(run, 3, "resource limit: the link lifetimes of ");
+  CHECK(run.err.find(" links at 2000 energy thresholds (estimated): ") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+  CHECK(runStrad(lifetimes, dir).exitCode == 0);
+}
+
 TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built",
           "[cli][hostile][memory]") {
   const TempDir dir;

@@ -126,6 +126,13 @@ void LinkLifetimeAnalysis::addFrame(std::vector<FrameLink> links) {
   }
 }
 
+uint64_t LinkLifetimeAnalysis::runBytesForFrame(size_t links) const {
+  // A node holds its key, its run, the next pointer and the cached hash, with malloc's header;
+  // a bucket is a pointer.
+  constexpr uint64_t kOpenRunBytes = sizeof(PairKey) + sizeof(OpenRun) + 2 * 8 + 16 + 8;
+  return (open_.size() + links) * kOpenRunBytes;
+}
+
 LinkLifetimes LinkLifetimeAnalysis::finish() {
   if (nextFrame_ != result_.frames)
     throw std::logic_error("link lifetimes were given " + std::to_string(nextFrame_) + " of " +

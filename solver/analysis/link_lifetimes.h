@@ -86,6 +86,10 @@ class LinkLifetimeAnalysis {
 
   // The links of the next frame, in any order.
   void addFrame(std::vector<FrameLink> links);
+  // The bytes of runs addFrame holds at most for a frame of `links` links: those open from the
+  // frame before and one more per link (hash-map nodes and buckets). The copy of the links it
+  // merges is the caller's to count (freed on return, so one at a time over several analyses).
+  uint64_t runBytesForFrame(size_t links) const;
   // Closes the runs still open; throws std::logic_error if not every frame was added.
   LinkLifetimes finish();
 
