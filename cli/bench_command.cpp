@@ -45,7 +45,7 @@ int runBenchCommand(const Arguments& arguments) {
   addReportOption(commandLine, &destination);
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
-  solveAndReport(scenePath, settings, destination,
+  solveAndReport(scenePath, settings, destination, 2,
                  [&settings](const Scene& scene, const ReportContext& context) {
                    return benchBothModes(scene, settings, context);
                  });

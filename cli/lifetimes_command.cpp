@@ -95,7 +95,7 @@ int runLifetimesCommand(const Arguments& arguments) {
       });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
-  solveAndReport(scenePath, settings, destination,
+  solveAndReport(scenePath, settings, destination, 1,
                  [&](const Scene& scene, const ReportContext& context) {
                    return measureLinkLifetimes(scene, settings, energyThresholds, context);
                  });

@@ -192,7 +192,7 @@ int runReferenceCommand(const Arguments& arguments) {
   if (plan.settings.given->count("min_area_fraction")) plan.settings.minArea = 0;
   // One line: some 400,000 numbers, which indentation would put one a line.
   solveAndReport(
-      scenePath, plan.settings, destination,
+      scenePath, plan.settings, destination, 0,
       [&plan](const Scene& scene, const ReportContext& context) {
         return referenceToJson(computeReference(scene, plan), context);
       },

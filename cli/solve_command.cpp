@@ -29,7 +29,7 @@ int runSolveCommand(const Arguments& arguments) {
   if (!commandLine.parse(arguments)) return 0;
   if (!mode) throw InputError("--mode", "missing (static or spacetime)");
   if (!referencePath.empty()) refuseInputAsReport(destination, {referencePath});
-  solveAndReport(scenePath, settings, destination,
+  solveAndReport(scenePath, settings, destination, 1,
                  [&](const Scene& scene, const ReportContext& context) {
                    if (referencePath.empty()) {
                      const SolveSetup setup(scene, settings);

@@ -160,11 +160,17 @@ Mode parseMode(const std::string& flag, const std::string& text) {
 }
 
 void solveAndReport(const std::string& scenePath, const SolverSettings& settings,
-                    const std::string& destination, const ReportMaker& makeReport, int indent) {
+                    const std::string& destination, int reportedSolutions,
+                    const ReportMaker& makeReport, int indent) {
   checkReportDestination(destination);
   const RunInfo run = collectRunInfo();
   const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
   if (destination != "-") checkNotAnInput(destination, scene.sourceFiles);
+  enforceMemoryCap(settings.maxMemoryBytes, estimatedObjectRadiosityBytes(scene, reportedSolutions),
+                   "the radiosity of " + std::to_string(scene.objects.size()) + " objects at " +
+                       std::to_string(scene.animation.frames) +
+                       " frames, solved and reported "
+                       "(estimated)");
   const ThreadLimit threads(settings.threads);
   writeReport(makeReport(scene, {scenePath, run}), destination, indent);
 }

@@ -43,11 +43,14 @@ void refuseInputAsReport(const std::string& destination, const std::vector<std::
 void addReportOption(CommandLine& commandLine, std::string* destination);
 
 // What a solving subcommand does once its flags are parsed: checks that the report can be
-// written, loads the scene, refuses a report that would overwrite one of its files, caps the
-// threads, has `makeReport` solve and build the report, and writes it (indented by `indent`,
-// as writeReport).
+// written, loads the scene, refuses a report that would overwrite one of its files, checks that
+// the objects' radiosity of `reportedSolutions` solutions (estimatedObjectRadiosityBytes: 1 for
+// solve and lifetimes, 2 for bench, 0 for reports without objects) fits the memory cap, caps
+// the threads, has `makeReport` solve and build the report, and writes it (indented by
+// `indent`, as writeReport).
 using ReportMaker = std::function<nlohmann::json(const Scene&, const ReportContext&)>;
 void solveAndReport(const std::string& scenePath, const SolverSettings& settings,
-                    const std::string& destination, const ReportMaker& makeReport, int indent = 2);
+                    const std::string& destination, int reportedSolutions,
+                    const ReportMaker& makeReport, int indent = 2);
 
 }  // namespace strad

@@ -203,7 +203,7 @@ int runSweepCommand(const Arguments& arguments) {
   inputs.push_back(plan.referencePath);
   refuseInputAsReport(destination, inputs);
   solveAndReport(
-      scenePath, plan.settings, destination,
+      scenePath, plan.settings, destination, 0,
       [&plan](const Scene& scene, const ReportContext& context) {
         const LoadedReference reference(plan.referencePath, scene, plan.settings);
         std::vector<SweepRun> runs;

@@ -368,6 +368,40 @@ TEST_CASE("link lifetimes at thresholds beyond --max-memory are exit 3 before th
   CHECK(runStrad(lifetimes, dir).exitCode == 0);
 }
 
+TEST_CASE("a report of many objects at many frames beyond --max-memory is exit 3 before solving",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  // 1,000 squares above a lamp over 129 frames: 129,129 object frames of radiosity, each some
+  // 400 bytes solved, as JSON and as text, pass 30 MiB.
+  json scene = squares();
+  scene["animation"] = {{"duration", 1.0}, {"frames", 129}};
+  scene["objects"] = json::array({scene["objects"][0]});
+  for (int i = 0; i < 1000; ++i) {
+    const double x = 2 + (i % 25) * 0.4, z = (i / 25) * 0.25;
+    scene["objects"].push_back(
+        {{"name", "q" + std::to_string(i)},
+         {"material", "receiver"},
+         {"shape",
+          {{"type", "quad"},
+           {"vertices", {{x + 0.2, 1, z}, {x + 0.2, 1, z + 0.2}, {x, 1, z + 0.2}, {x, 1, z}}}}}});
+  }
+  const fs::path path = writeScene(dir, "many.json", scene);
+  const fs::path report = dir / "r.json";
+  for (const std::string& command :
+       {"solve " + shellArgument(path) + " --mode spacetime", "bench " + shellArgument(path)}) {
+    INFO(command);
+    const std::string run = command + kCoarse + " --report " + shellArgument(report);
+    requireOneErrorLine(runStrad(run + " --max-memory 30M", dir), 3,
+                        "resource limit: the radiosity of 1001 objects at 129 frames, solved and "
+                        "reported (estimated): ");
+    CHECK_FALSE(fs::exists(report));
+  }
+  CHECK(runStrad("solve " + shellArgument(path) + " --mode spacetime" + kCoarse + " --report " +
+                     shellArgument(report),
+                 dir)
+            .exitCode == 0);
+}
+
 TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built",
           "[cli][hostile][memory]") {
   const TempDir dir;

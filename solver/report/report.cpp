@@ -1,5 +1,6 @@
 #include "solver/report/report.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/report/schema.h"
@@ -71,6 +72,17 @@ Solution readSolution(const JsonCursor& c) {
   solution.lastChange = c["last_change"].number();
   solution.objects = readObjects(c["objects"], solution.frames);
   return solution;
+}
+
+uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions) {
+  // Per object and frame: a Solution's Rgb; the frame's JSON array of 3 numbers (the array's
+  // value and vector, 4 numbers' room); the indented text, 120 bytes, twice.
+  constexpr uint64_t kSolutionBytes = sizeof(Rgb), kDocumentBytes = 16 + 40 + 4 * 16 + 40,
+                     kTextBytes = 2 * 120;
+  const uint64_t objectFrames = uint64_t(scene.objects.size()) * uint64_t(scene.animation.frames);
+  const uint64_t reported = uint64_t(std::max(solutions, 0));
+  return objectFrames * (std::max<uint64_t>(reported, 1) * kSolutionBytes +
+                         reported * (kDocumentBytes + kTextBytes));
 }
 
 nlohmann::json makeSolveReport(const Solution& solution, const Scene& scene,

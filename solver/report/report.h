@@ -32,6 +32,13 @@ Solution readSolution(const JsonCursor& c);
 // The report's "run" object: version, commit, machine and date.
 nlohmann::json runToJson(const RunInfo& run);
 
+// The bytes of `solutions` solutions' per-object radiosity at every frame, as the solver holds
+// them (a Solution's 12 bytes an object and frame, held by every solve: at least one) and as a
+// report holds them (objects[i].radiosity: the JSON document and its text, with room for the
+// text's growth as it is dumped). From measured peaks of 2.35 GB for a solve report of 100
+// objects at 65,535 frames and 5.6 GB for its bench report.
+uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions);
+
 // A complete `strad solve` report: solutionToJson plus format, scene_hash, scene_path and run.
 nlohmann::json makeSolveReport(const Solution& solution, const Scene& scene,
                                const ReportContext& context);
