@@ -159,6 +159,21 @@ Mode parseMode(const std::string& flag, const std::string& text) {
   return *modeNamed(parseChoice(flag, text, modeNames()));
 }
 
+namespace {
+
+// From kUncheckedEstimateBytes on (memory_cap.h), as the inputs.
+void checkObjectRadiosityMemory(const Scene& scene, const SolverSettings& settings,
+                                int reportedSolutions) {
+  const uint64_t bytes = estimatedObjectRadiosityBytes(scene, reportedSolutions);
+  if (bytes < kUncheckedEstimateBytes) return;
+  enforceMemoryCap(settings.maxMemoryBytes, bytes,
+                   "the radiosity of " + std::to_string(scene.objects.size()) + " objects at " +
+                       std::to_string(scene.animation.frames) +
+                       " frames, solved and reported (estimated)");
+}
+
+}  // namespace
+
 void solveAndReport(const std::string& scenePath, const SolverSettings& settings,
                     const std::string& destination, int reportedSolutions,
                     const ReportMaker& makeReport, int indent) {
@@ -166,11 +181,7 @@ void solveAndReport(const std::string& scenePath, const SolverSettings& settings
   const RunInfo run = collectRunInfo();
   const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
   if (destination != "-") checkNotAnInput(destination, scene.sourceFiles);
-  enforceMemoryCap(settings.maxMemoryBytes, estimatedObjectRadiosityBytes(scene, reportedSolutions),
-                   "the radiosity of " + std::to_string(scene.objects.size()) + " objects at " +
-                       std::to_string(scene.animation.frames) +
-                       " frames, solved and reported "
-                       "(estimated)");
+  checkObjectRadiosityMemory(scene, settings, reportedSolutions);
   const ThreadLimit threads(settings.threads);
   writeReport(makeReport(scene, {scenePath, run}), destination, indent);
 }

@@ -148,9 +148,9 @@ uint64_t textCopiesBytes(uint64_t textBytes) {
   return 2 * textBytes;
 }
 
-// enforceMemoryCap from kUncheckedInputBytes on.
+// enforceMemoryCap from kUncheckedEstimateBytes on.
 void checkObjBytes(uint64_t capBytes, uint64_t bytes, const std::string& what) {
-  if (bytes >= kUncheckedInputBytes) enforceMemoryCap(capBytes, bytes, what);
+  if (bytes >= kUncheckedEstimateBytes) enforceMemoryCap(capBytes, bytes, what);
 }
 
 }  // namespace

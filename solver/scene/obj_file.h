@@ -40,7 +40,7 @@ uint64_t estimatedObjBytes(const ObjCounts& counts, uint64_t textBytes);
 // Throws ResourceError (enforceMemoryCap) when `heldBytes` (what the scene holds already) and
 // the file's estimated bytes reach `capBytes` (0: no cap), checked before the text is read and
 // again, with its lines counted, before anything is built from it; from 1 MiB on
-// (kUncheckedInputBytes).
+// (kUncheckedEstimateBytes).
 ObjFile readObjFile(const std::filesystem::path& path, const JsonCursor& at, uint64_t capBytes = 0,
                     uint64_t heldBytes = 0);
 

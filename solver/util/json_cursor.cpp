@@ -83,8 +83,8 @@ uint64_t jsonKeyBytes(size_t length) {
 namespace {
 
 // The estimated bytes of a document being built, checked against the memory cap each time they
-// grow by kUncheckedInputBytes (memory_cap.h), so that a large input stops at --max-memory rather
-// than at the machine's end of memory.
+// grow by kUncheckedEstimateBytes (memory_cap.h), so that a large input stops at --max-memory
+// rather than at the machine's end of memory.
 class ParseBudget {
  public:
   ParseBudget(uint64_t capBytes, uint64_t textBytes, const std::string& file)
@@ -93,12 +93,12 @@ class ParseBudget {
   void add(uint64_t bytes) {
     accounted_ += bytes;
     if (capBytes_ == 0 || accounted_ < nextCheck_) return;
-    nextCheck_ = accounted_ + kUncheckedInputBytes;
+    nextCheck_ = accounted_ + kUncheckedEstimateBytes;
     enforceMemoryCap(capBytes_, accounted_, "the JSON of " + file_ + ", parsed so far (estimated)");
   }
 
  private:
-  uint64_t capBytes_, accounted_, nextCheck_ = kUncheckedInputBytes;
+  uint64_t capBytes_, accounted_, nextCheck_ = kUncheckedEstimateBytes;
   const std::string& file_;
 };
 
@@ -203,7 +203,7 @@ json parseJson(const std::string& text, const std::string& file, uint64_t maxMem
 
 std::function<void(uint64_t)> jsonTextCheck(const std::string& file, uint64_t maxMemoryBytes) {
   return [file, maxMemoryBytes](uint64_t size) {
-    if (size >= kUncheckedInputBytes)
+    if (size >= kUncheckedEstimateBytes)
       enforceMemoryCap(maxMemoryBytes, size, "the JSON file " + file);
   };
 }

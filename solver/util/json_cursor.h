@@ -22,7 +22,7 @@ namespace strad {
 // Parses strict JSON. A syntax error or a number that overflows to infinity throws InputError
 // naming `file` and the JSON pointer of the value being read when it happened. The document's
 // bytes are estimated as it is built (jsonValueBytes and the like) and, from 1 MiB on
-// (kUncheckedInputBytes), checked
+// (kUncheckedEstimateBytes), checked
 // against the memory cap `maxMemoryBytes` (--max-memory; 0: no cap), throwing ResourceError.
 nlohmann::json parseJson(const std::string& text, const std::string& file,
                          uint64_t maxMemoryBytes = 0);

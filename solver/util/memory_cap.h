@@ -17,10 +17,11 @@ uint64_t residentSetBytes();
 // solve allocates between two checks (one round of refinement: its new links and elements).
 uint64_t defaultMemoryCap();
 
-// Inputs (JSON documents, OBJ files) estimated below this are not checked as they are read:
-// every report, reference and scene of strad's own is, and the resident set's check would stop
-// one under a cap meant for what comes after reading it.
-inline constexpr uint64_t kUncheckedInputBytes = uint64_t(1) << 20;
+// Estimates below this (of the inputs, JSON documents and OBJ files, as they are read, and of
+// the report's object radiosity) are not checked: those of strad's own scenes, reports and
+// references are, and the resident set's check would stop them under a cap meant for the
+// solve that comes after.
+inline constexpr uint64_t kUncheckedEstimateBytes = uint64_t(1) << 20;
 
 // "1.5 GiB", "300 MiB", "12 KiB", "512 bytes".
 std::string formatBytes(uint64_t bytes);
