@@ -261,6 +261,12 @@ TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field 
     const fs::path machine =
         edited(solve, dir, "machine.json", [](json& j) { j["run"]["machine"] = "host"; });
     requireBadInput(compare(machine, solve), machine.string() + ":/run/machine", dir);
+    const fs::path cores =
+        edited(solve, dir, "cores.json", [](json& j) { j["run"]["machine"]["cores"] = "x"; });
+    requireBadInput(compare(solve, cores), cores.string() + ":/run/machine/cores", dir);
+    const fs::path version =
+        edited(solve, dir, "version.json", [](json& j) { j["run"]["strad_version"] = 1; });
+    requireBadInput(compare(version, solve), version.string() + ":/run/strad_version", dir);
   }
 }
 

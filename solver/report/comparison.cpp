@@ -185,6 +185,9 @@ std::string provenance(const JsonCursor& report) {
   };
   const std::optional<JsonCursor> run = report.find("run");
   const std::optional<JsonCursor> machine = run ? run->find("machine") : std::nullopt;
+  // Not printed, but a report whose provenance holds the wrong type was not written by strad.
+  if (const auto version = run ? run->find("strad_version") : std::nullopt) version->string();
+  if (const auto cores = machine ? machine->find("cores") : std::nullopt) cores->count();
   return "commit " + text(run, "git_commit", "unknown").substr(0, 12) + " on " +
          text(machine, "hostname", "unknown") + " (" + text(machine, "cpu_model", "unknown") +
          "), " + text(run, "date", "unknown date");
