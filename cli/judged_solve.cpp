@@ -38,7 +38,8 @@ EvaluationGrid gridOf(const Reference& reference, const Scene& scene, uint64_t m
 LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
                                  const SolverSettings& settings)
     : file(path),
-      reference(readReference(JsonDocument(path, kReferenceFormat), scene)),
+      reference(
+          readReference(JsonDocument(path, kReferenceFormat, settings.maxMemoryBytes), scene)),
       grid(gridOf(reference, scene, settings.maxMemoryBytes)),
       summary(referenceSummaryToJson(reference, path)) {
   // Still a fixed solution to measure against, but not the converged answer errors are meant
@@ -46,8 +47,9 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
   if (!reference.converged)
     std::cerr << "warning: " << path
               << ": the reference did not converge (a frame of it or of its self-error's solves "
-                 "stopped at --max-iterations): errors against it are not errors against the "
-                 "converged answer; the report says \"converged\": false under \"reference\"\n";
+                 "stopped before converging): errors against it are not errors against the "
+                 "converged answer, and its self-error does not bound its own error; the report "
+                 "says \"converged\": false under \"reference\"\n";
 }
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {

@@ -62,8 +62,8 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
 
 // A solve report judged against the same reference (strad solve --reference) as a run.
 SweepRun readJudgedReport(const std::string& path, const Scene& scene,
-                          const LoadedReference& reference) {
-  const JsonDocument document(path, kReportFormat);
+                          const LoadedReference& reference, uint64_t maxMemoryBytes) {
+  const JsonDocument document(path, kReportFormat, maxMemoryBytes);
   const JsonCursor c = document.root();
   if (c["scene_hash"].string() != scene.contentHash)
     c["scene_hash"].fail("is not the scene's (" + scene.contentHash + "): a run of another scene");
@@ -86,13 +86,14 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
 }
 
 // Each run once: collecting a run twice, or two runs of the same mode and settings (all but
-// threads), is refused naming the second file.
+// threads), is refused naming the second file. Each report is read within the memory cap (the
+// default: --collect takes no --max-memory).
 std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const Scene& scene,
-                                  const LoadedReference& reference) {
+                                  const LoadedReference& reference, uint64_t maxMemoryBytes) {
   std::vector<SweepRun> runs;
   std::map<std::string, std::string> fileOf;  // by runKey
   for (const std::string& path : paths) {
-    SweepRun run = readJudgedReport(path, scene, reference);
+    SweepRun run = readJudgedReport(path, scene, reference, maxMemoryBytes);
     const auto [first, added] = fileOf.emplace(runKey(run.solution), path);
     if (!added)
       throw InputError(path + ":/settings", "the same mode and settings as " + first->second +
@@ -105,16 +106,11 @@ std::vector<SweepRun> collectRuns(const std::vector<std::string>& paths, const S
   return runs;
 }
 
-// A list flag's items (parseList), each once: a sweep solves or collects each combination once,
-// so an item given twice is refused, naming the flag and the item (`show` writes it).
+// A list flag's items, each once (parseDistinctList): a sweep solves or collects each
+// combination once.
 template <typename Parse, typename Show>
-auto parseDistinctList(const std::string& flag, const std::string& text, Parse parseItem,
-                       Show show) {
-  const auto items = parseList(flag, text, parseItem);
-  for (auto item = items.begin(); item != items.end(); ++item)
-    if (std::find(items.begin(), item, *item) != item)
-      throw InputError(flag, show(*item) + " is given twice: a sweep runs each item once");
-  return items;
+auto parseSweptList(const std::string& flag, const std::string& text, Parse parseItem, Show show) {
+  return parseDistinctList(flag, text, parseItem, show, "a sweep runs each item once");
 }
 
 // The flags --collect goes with; the others set how runs are solved, which it does not do.
@@ -150,32 +146,31 @@ int runSweepCommand(const Arguments& arguments) {
   const auto itself = [](const std::string& item) { return item; };
   commandLine.addOption(
       "--modes", "LIST", "static, spacetime or both (default static,spacetime)",
-      [&](const std::string& v) { plan.modes = parseDistinctList("--modes", v, parseMode, name); });
+      [&](const std::string& v) { plan.modes = parseSweptList("--modes", v, parseMode, name); });
   commandLine.addOption(
       "--eps", "LIST",
       epsHelp() + "; the values to sweep, each >= 0, each once (default " + epsDefaultHelp() + ")",
       [&](const std::string& v) {
-        plan.eps = parseDistinctList("--eps", v, parseNonNegativeNumber, number);
+        plan.eps = parseSweptList("--eps", v, parseNonNegativeNumber, number);
       });
   commandLine.addOption("--min-area", "LIST",
                         "smallest element areas to sweep, m^2, each > 0, each once (default: the "
                         "default fraction of the scene's total area, --min-area-fraction's)",
                         [&](const std::string& v) {
                           plan.minAreas =
-                              parseDistinctList("--min-area", v, parsePositiveNumber, number);
+                              parseSweptList("--min-area", v, parsePositiveNumber, number);
                         });
-  commandLine.addOption("--oracle", "LIST",
-                        "oracles to sweep, among " + oracleNames() + ", each once (default " +
-                            SolverSettings{}.oracle + ")",
-                        [&](const std::string& v) {
-                          plan.oracles = parseDistinctList("--oracle", v, oracle, itself);
-                        });
+  commandLine.addOption(
+      "--oracle", "LIST",
+      "oracles to sweep, among " + oracleNames() + ", each once (default " +
+          SolverSettings{}.oracle + ")",
+      [&](const std::string& v) { plan.oracles = parseSweptList("--oracle", v, oracle, itself); });
   commandLine.addOption("--time-basis", "LIST",
                         "time bases to sweep, among " + commaList(timeBasisNames()) +
                             ", each once (default " +
                             std::string(timeBasisName(SolverSettings{}.timeBasis)) + ")",
                         [&](const std::string& v) {
-                          plan.timeBases = parseDistinctList(
+                          plan.timeBases = parseSweptList(
                               "--time-basis", v,
                               [](const std::string& flag, const std::string& item) {
                                 return parseChoice(flag, item, timeBasisNames());
@@ -187,15 +182,13 @@ int runSweepCommand(const Arguments& arguments) {
                         "equal-error speedup, besides the static default run's (default 0.05,0.1)",
                         [&](const std::string& v) {
                           plan.errorLevels =
-                              parseDistinctList("--error-levels", v, parsePositiveNumber, number);
+                              parseSweptList("--error-levels", v, parsePositiveNumber, number);
                         });
   commandLine.addOption(
       "--collect", "RUN[,RUN...]",
       "assemble the sweep from these solve reports (strad solve --reference FILE), each once, "
       "instead of solving; only with --reference, --error-levels and --report",
-      [&](const std::string& v) {
-        plan.collect = parseDistinctList("--collect", v, text, itself);
-      });
+      [&](const std::string& v) { plan.collect = parseSweptList("--collect", v, text, itself); });
   addReportOption(commandLine, &destination);
   addConvergenceOptions(commandLine, &plan.settings);
   if (!commandLine.parse(arguments)) return 0;
@@ -209,18 +202,18 @@ int runSweepCommand(const Arguments& arguments) {
   std::vector<std::string> inputs = plan.collect.value_or(std::vector<std::string>{});
   inputs.push_back(plan.referencePath);
   refuseInputAsReport(destination, inputs);
-  solveAndReport(scenePath, plan.settings, destination,
-                 [&plan](const Scene& scene, const ReportContext& context) {
-                   const LoadedReference reference(plan.referencePath, scene, plan.settings);
-                   std::vector<SweepRun> runs;
-                   if (plan.collect) {
-                     runs = collectRuns(*plan.collect, scene, reference);
-                   } else {
-                     runs = solveEveryCombination(scene, plan, reference);
-                   }
-                   return makeSweepReport(runs, reference.summary, plan.errorLevels, scene,
-                                          context);
-                 });
+  solveAndReport(
+      scenePath, plan.settings, destination, 0,
+      [&plan](const Scene& scene, const ReportContext& context) {
+        const LoadedReference reference(plan.referencePath, scene, plan.settings);
+        std::vector<SweepRun> runs;
+        if (plan.collect) {
+          runs = collectRuns(*plan.collect, scene, reference, plan.settings.maxMemoryBytes);
+        } else {
+          runs = solveEveryCombination(scene, plan, reference);
+        }
+        return makeSweepReport(runs, reference.summary, plan.errorLevels, scene, context);
+      });
   return 0;
 }
 

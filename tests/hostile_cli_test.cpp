@@ -163,8 +163,10 @@ TEST_CASE("compare names a differing setting at its JSON pointer", "[cli][hostil
   requireOneErrorLine(runStrad("compare " + shellArgument(base) + " " + shellArgument(other), dir),
                       2, other.string() + ":/settings/eps: 0.02 but BASE has 0.05");
 }
-TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit 2 at its key",
-          "[cli][hostile][scene]") {
+TEST_CASE(
+    "a camera beyond 1e9 m, a zero or parallel up, a look_at at the position or a field of view "
+    "outside (0, 180) is exit 2 at its key",
+    "[cli][hostile][scene]") {
   const TempDir dir;
   const std::pair<std::string, std::string> cases[] = {
       {"position", "1e19"}, {"position", "3.5e38"}, {"position", "1e160"}, {"look_at", "-2e9"}};
@@ -187,6 +189,23 @@ TEST_CASE("a camera beyond 1e9 m, a zero up or a look_at at the position is exit
   path = writeScene(dir, "at.json", scene);
   requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
                       path.string() + ":/camera/look_at: look_at must differ from position");
+  scene = squares();
+  json& camera = scene["camera"];
+  camera["up"] = json::array();
+  for (int i = 0; i < 3; ++i)
+    camera["up"].push_back(camera["look_at"][i].get<double>() -
+                           camera["position"][i].get<double>());
+  path = writeScene(dir, "parallel.json", scene);
+  requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                      path.string() + ":/camera/up: up must not be parallel to the view direction");
+  for (const double fov : {0.0, 180.0, -1e300}) {
+    INFO("fov " << fov);
+    scene = squares();
+    scene["camera"]["fov_degrees"] = fov;
+    path = writeScene(dir, "fov.json", scene);
+    requireOneErrorLine(runStrad(renderOf(path, dir), dir), 2,
+                        path.string() + ":/camera/fov_degrees: fov_degrees must lie in (0, 180)");
+  }
   CHECK_FALSE(fs::exists(dir / "out.png"));
 }
 
@@ -432,6 +451,128 @@ TEST_CASE("an evaluation grid or images beyond --max-memory are exit 3 before th
   requireOneErrorLine(images, 3, "resource limit: the images of a frame of 4096 x 4096 pixels");
   CHECK_FALSE(fs::exists(report));
   CHECK_FALSE(fs::exists(dir / "big.png"));
+}
+
+TEST_CASE("lifetimes thresholds and rendered frames given twice are refused, by value",
+          "[cli][hostile]") {
+  const TempDir dir;
+  const fs::path report = dir / "r.json";
+  requireOneErrorLine(
+      runStrad("lifetimes " + shellArgument(kSquares) +
+                   " --energy-threshold 0.1,0.2,1e-1 --report " + shellArgument(report) + kCoarse,
+               dir),
+      2, "--energy-threshold: 0.1 is given twice: ");
+  requireOneErrorLine(runStrad("render " + shellArgument(kSquares) +
+                                   " --mode static --frame 0,00 --width 8 --height 6 --out " +
+                                   shellArgument(dir / "f{frame}.png") + kCoarse,
+                               dir),
+                      2, "--frame: 0 is given twice: ");
+  CHECK_FALSE(fs::exists(report));
+  CHECK_FALSE(fs::exists(dir / "f0.png"));
+}
+
+TEST_CASE("link lifetimes at thresholds beyond --max-memory are exit 3 before they are kept",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const std::string blocker = strad::test::sceneFile("analytic/blocker-passing.json");
+  // 2,000 thresholds keep a run per link each: over 100 bytes a run, some 200 links a frame.
+  std::string thresholds = "0.0001";
+  for (int i = 2; i <= 2000; ++i) thresholds += "," + std::to_string(0.0001 * i);
+  const std::string lifetimes = "lifetimes " + shellArgument(blocker) + " --energy-threshold " +
+                                thresholds + kCoarse + " --report " + shellArgument(dir / "r.json");
+  const Run run = runStrad(lifetimes + " --max-memory 30M", dir);
+  requireOneErrorLine(run, 3, "resource limit: the link lifetimes of ");
+  CHECK(run.err.find(" links at 2000 energy thresholds (estimated): ") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+  CHECK(runStrad(lifetimes, dir).exitCode == 0);
+}
+
+TEST_CASE("a report of many objects at many frames beyond --max-memory is exit 3 before solving",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  // 1,000 squares above a lamp over 129 frames: 129,129 object frames of radiosity, each some
+  // 400 bytes solved, as JSON and as text, pass 30 MiB.
+  json scene = squares();
+  scene["animation"] = {{"duration", 1.0}, {"frames", 129}};
+  scene["objects"] = json::array({scene["objects"][0]});
+  for (int i = 0; i < 1000; ++i) {
+    const double x = 2 + (i % 25) * 0.4, z = (i / 25) * 0.25;
+    scene["objects"].push_back(
+        {{"name", "q" + std::to_string(i)},
+         {"material", "receiver"},
+         {"shape",
+          {{"type", "quad"},
+           {"vertices", {{x + 0.2, 1, z}, {x + 0.2, 1, z + 0.2}, {x, 1, z + 0.2}, {x, 1, z}}}}}});
+  }
+  const fs::path path = writeScene(dir, "many.json", scene);
+  const fs::path report = dir / "r.json";
+  for (const std::string& command :
+       {"solve " + shellArgument(path) + " --mode spacetime", "bench " + shellArgument(path)}) {
+    INFO(command);
+    const std::string run = command + kCoarse + " --report " + shellArgument(report);
+    requireOneErrorLine(runStrad(run + " --max-memory 30M", dir), 3,
+                        "resource limit: the radiosity of 1001 objects at 129 frames, solved and "
+                        "reported (estimated): ");
+    CHECK_FALSE(fs::exists(report));
+  }
+  CHECK(runStrad("solve " + shellArgument(path) + " --mode spacetime" + kCoarse + " --report " +
+                     shellArgument(report),
+                 dir)
+            .exitCode == 0);
+}
+
+TEST_CASE("an OBJ file beyond --max-memory is exit 3 before it is read or built",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  const fs::path scene = writeScene(dir, "s.json", squaresWithObj("mesh.obj"));
+  const fs::path mesh = dir / "mesh.obj";
+  const std::string solve = "solve " + shellArgument(scene) + " --mode static --max-memory 20M" +
+                            kCoarse + " --report " + shellArgument(dir / "r.json");
+  // 200,000 triangles in 1.6 MB: their faces, loops and indices, estimated, pass 20 MiB.
+  std::string faces = "v 0 0.5 0\nv 0 0.5 1\nv 1 0.5 0\n";
+  for (int i = 0; i < 200000; ++i) faces += "f 1 2 3\n";
+  writeFile(mesh, faces);
+  requireOneErrorLine(runStrad(solve, dir), 3,
+                      "resource limit: OBJ file \"" + mesh.string() +
+                          "\" of 200000 faces and 3 vertices (estimated): ");
+  // 12 MiB of comments: the text and the copy tinyobjloader reads, refused before reading.
+  writeFile(mesh, std::string(12 << 20, '#'));
+  requireOneErrorLine(runStrad(solve, dir), 3,
+                      "resource limit: OBJ file \"" + mesh.string() +
+                          "\" of 12 MiB (estimated): 24 MiB, reaching the memory cap of 20 MiB");
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+  // The same scene with one triangle fits.
+  writeFile(mesh, "v 0 0.5 0\nv 0 0.5 1\nv 1 0.5 0\nf 1 2 3\n");
+  CHECK(runStrad(solve, dir).exitCode == 0);
+}
+
+TEST_CASE("a JSON scene or reference beyond --max-memory is exit 3 as it is read",
+          "[cli][hostile][memory]") {
+  const TempDir dir;
+  // A million numbers in 2 MB: their values, estimated at 32 bytes each, pass 20 MiB.
+  std::string numbers = "[0";
+  for (int i = 1; i < 1000000; ++i) numbers += ",0";
+  const fs::path big = dir / "big.json";
+  writeFile(big, numbers + "]");
+  const std::string cap =
+      " --max-memory 20M" + kCoarse + " --report " + shellArgument(dir / "r.json");
+  const std::string asReference =
+      "solve " + shellArgument(kSquares) + " --mode static --reference " + shellArgument(big) + cap;
+  for (const std::string& command :
+       {"solve " + shellArgument(big) + " --mode static" + cap, asReference}) {
+    INFO(command);
+    const Run run = runStrad(command, dir);
+    requireOneErrorLine(run, 3, "resource limit: ");
+    // Either the estimate or the resident set, whichever reaches the cap first.
+    CHECK(run.err.find("the JSON of " + big.string() + ", parsed so far (estimated): ") !=
+          std::string::npos);
+  }
+  // 24 MiB of blanks: refused before reading.
+  writeFile(big, std::string(24 << 20, ' '));
+  requireOneErrorLine(runStrad(asReference, dir), 3,
+                      "resource limit: the JSON file " + big.string() +
+                          ": 24 MiB, reaching the memory cap of 20 MiB");
+  CHECK_FALSE(fs::exists(dir / "r.json"));
 }
 
 TEST_CASE(

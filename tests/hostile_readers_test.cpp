@@ -5,6 +5,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "solver/analysis/evaluation_grid.h"
+#include "solver/scene/scene_loader.h"
 #include "tests/cli_checks.h"
 #include "tests/sample_report.h"
 
@@ -68,16 +70,72 @@ TEST_CASE("against a black reference flicker is finite: 1 where the solution cha
   CHECK(flicker <= 1);
 }
 
+// Flicker's f_j^2 (docs/spec-extensions.md section 5) of grid values `b` against a reference
+// that stands still at `r`, summed over the consecutive frames of `b`: sum w |b_j+1 - b_j|^2 /
+// sum w |r|^2 over the non-emitting points.
+double stillReferenceFlicker(const EvaluationGrid& grid, const json& b, const json& r) {
+  // The values are single-precision radiosity, written as the shortest decimals of the floats.
+  const auto at = [](const json& values, size_t c) { return double(values[c].get<float>()); };
+  double sumOfSquares = 0;
+  for (size_t j = 0; j + 1 < b.size(); ++j) {
+    double change = 0, norm = 0;
+    for (size_t i = 0; i < grid.points().size(); ++i) {
+      if (grid.points()[i].emits) continue;
+      for (size_t c = 3 * i; c < 3 * i + 3; ++c) {
+        const double d = at(b[j + 1], c) - at(b[j], c);
+        change += grid.points()[i].weight * d * d;
+        norm += grid.points()[i].weight * at(r, c) * at(r, c);
+      }
+    }
+    sumOfSquares += change / norm;
+  }
+  return std::sqrt(sumOfSquares / double(b.size() - 1));
+}
+
+TEST_CASE("where the reference stands still flicker is the solution's change relative to it",
+          "[reference][hostile]") {
+  TempDir dir;
+  const fs::path moving = makeReference(dir, "reference.json");
+  // Every frame holds frame 0's values: the reference's change is 0 at every pair.
+  const fs::path still = edited(moving, dir, "still.json", [](json& j) {
+    for (json& frame : j["radiosity"]) frame = j["radiosity"][0];
+  });
+  const fs::path sweep = dir / "sweep.json";
+  requireSuccess(sweepAgainst(still) + " --modes static" + kCoarse + " --report " + quoted(sweep),
+                 dir);
+  // At the reference's own settings the solution is the moving reference to the bit.
+  const json original = readJson(moving);
+  const EvaluationGrid grid =
+      EvaluationGrid::withSpacing(loadScene(kBlocker), original["grid"]["spacing_m"]);
+  const double expected =
+      stillReferenceFlicker(grid, original["radiosity"], original["radiosity"][0]);
+  REQUIRE(expected > 0);  // the blocker's shadow comes and goes
+  CHECK(readJson(sweep)["runs"][0]["flicker"].get<double>() == Approx(expected).epsilon(1e-12));
+  // Against the unedited reference the same solution's changes are the reference's own.
+  requireSuccess(sweepAgainst(moving) + " --modes static" + kCoarse + " --report " + quoted(sweep),
+                 dir);
+  CHECK(readJson(sweep)["runs"][0]["flicker"] == 0.0);
+}
+
 TEST_CASE("an unconverged reference is used with a warning, and the reports say so",
           "[reference][hostile]") {
   TempDir dir;
-  const fs::path reference = makeReference(dir, "reference.json", " --max-iterations 1");
+  const fs::path reference = dir / "reference.json";
+  const Run made = requireSuccess("reference '" + kBlocker + "' --stride 1" + kCoarse +
+                                      " --max-iterations 1 --report " + quoted(reference),
+                                  dir);
   REQUIRE(readJson(reference)["converged"] == false);
+  // Its solves all stopped before refining, so they agree: a self-error of 0 that bounds nothing.
+  CHECK(readJson(reference)["self_error"]["max_rel_rms"] == 0.0);
+  CHECK(made.err.find("warning: a frame of the reference or of its self-error's solves stopped "
+                      "before converging") != std::string::npos);
+  CHECK(made.err.find("its self-error (0 %) does not bound its own error") != std::string::npos);
   const fs::path sweep = dir / "sweep.json";
   const Run swept = requireSuccess(
       sweepAgainst(reference) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
   CHECK(swept.err.find("warning: " + reference.string() + ": the reference did not converge") !=
         std::string::npos);
+  CHECK(swept.err.find("its self-error does not bound its own error") != std::string::npos);
   CHECK(readJson(sweep)["reference"]["converged"] == false);
   const fs::path solve = dir / "solve.json";
   const Run solved = requireSuccess("solve '" + kBlocker + "' --mode static --reference " +
@@ -86,11 +144,27 @@ TEST_CASE("an unconverged reference is used with a warning, and the reports say 
   CHECK(solved.err.find("the reference did not converge") != std::string::npos);
   CHECK(readJson(solve)["accuracy"]["reference"]["converged"] == false);
   // A converged one says so too, without the warning.
+  // Stalled at single precision short of a tolerance finer than a float can certify: not
+  // converged either, and said so for that reason.
+  const fs::path stalled = dir / "stalled.json";
+  const Run stalledRun = requireSuccess("reference '" + kBlocker + "' --stride 1" + kCoarse +
+                                            " --tolerance 1e-12 --report " + quoted(stalled),
+                                        dir);
+  CHECK(readJson(stalled)["converged"] == false);
+  CHECK(stalledRun.err.find("where single precision stalls short of --tolerance") !=
+        std::string::npos);
   const fs::path converged = makeReference(dir, "converged.json");
   const Run quiet = requireSuccess(
       sweepAgainst(converged) + " --modes static" + kCoarse + " --report " + quoted(sweep), dir);
   CHECK(quiet.err.find("did not converge") == std::string::npos);
   CHECK(readJson(sweep)["reference"]["converged"] == true);
+  // Every reference strad wrote says whether it converged: one that does not is refused.
+  const fs::path unsaid =
+      edited(converged, dir, "unsaid.json", [](json& j) { j.erase("converged"); });
+  requireBadInput(sweepAgainst(unsaid) + " --modes static" + kCoarse,
+                  unsaid.string() + ":/converged: missing required key", dir);
+  requireBadInput("solve '" + kBlocker + "' --mode static --reference " + quoted(unsaid) + kCoarse,
+                  unsaid.string() + ":/converged: missing required key", dir);
 }
 
 TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field or the flag",
@@ -168,6 +242,18 @@ TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field 
     requireSuccess(compare(solve, solve) + " --max-slowdown 2 --max-radiosity-change 0.1", dir);
     requireSuccess(compare(sweep, sweep) + " --max-speedup-drop 2", dir);
   }
+  SECTION("sweeps whose reference did not converge, or does not say, compare with a note") {
+    const fs::path unconverged = edited(sweep, dir, "unconverged.json",
+                                        [](json& j) { j["reference"]["converged"] = false; });
+    const fs::path unsaid =
+        edited(sweep, dir, "unsaid.json", [](json& j) { j["reference"].erase("converged"); });
+    const Run run = requireSuccess(compare(unsaid, unconverged), dir);
+    CHECK(run.out.find("note: NEW's reference did not converge: ") != std::string::npos);
+    CHECK(run.out.find("note: BASE's sweep does not say whether its reference converged") !=
+          std::string::npos);
+    const Run converged = requireSuccess(compare(sweep, sweep), dir);
+    CHECK(converged.out.find("converge") == std::string::npos);
+  }
   SECTION("a run's provenance of the wrong type") {
     const fs::path commit =
         edited(solve, dir, "commit.json", [](json& j) { j["run"]["git_commit"] = 5; });
@@ -175,6 +261,12 @@ TEST_CASE("compare refuses what it cannot compare, naming both kinds, the field 
     const fs::path machine =
         edited(solve, dir, "machine.json", [](json& j) { j["run"]["machine"] = "host"; });
     requireBadInput(compare(machine, solve), machine.string() + ":/run/machine", dir);
+    const fs::path cores =
+        edited(solve, dir, "cores.json", [](json& j) { j["run"]["machine"]["cores"] = "x"; });
+    requireBadInput(compare(solve, cores), cores.string() + ":/run/machine/cores", dir);
+    const fs::path version =
+        edited(solve, dir, "version.json", [](json& j) { j["run"]["strad_version"] = 1; });
+    requireBadInput(compare(version, solve), version.string() + ":/run/strad_version", dir);
   }
 }
 

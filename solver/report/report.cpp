@@ -1,5 +1,6 @@
 #include "solver/report/report.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/report/schema.h"
@@ -73,6 +74,17 @@ Solution readSolution(const JsonCursor& c) {
   return solution;
 }
 
+uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions) {
+  // Per object and frame: a Solution's Rgb; the frame's JSON array of 3 numbers (the array's
+  // value and vector, 4 numbers' room); the indented text, 120 bytes, twice.
+  constexpr uint64_t kSolutionBytes = sizeof(Rgb), kDocumentBytes = 16 + 40 + 4 * 16 + 40,
+                     kTextBytes = 2 * 120;
+  const uint64_t objectFrames = uint64_t(scene.objects.size()) * uint64_t(scene.animation.frames);
+  const uint64_t reported = uint64_t(std::max(solutions, 0));
+  return objectFrames * (std::max<uint64_t>(reported, 1) * kSolutionBytes +
+                         reported * (kDocumentBytes + kTextBytes));
+}
+
 nlohmann::json makeSolveReport(const Solution& solution, const Scene& scene,
                                const ReportContext& context) {
   nlohmann::json report = {{"format", kReportFormat}};
@@ -125,13 +137,14 @@ void checkReportDestination(const std::string& destination) {
   if (destination != "-") checkWritable(destination);
 }
 
-JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string& format)
-    : JsonDocument(path, std::vector<std::string>{format}) {}
+JsonDocument::JsonDocument(const std::filesystem::path& path, const std::string& format,
+                           uint64_t maxMemoryBytes)
+    : JsonDocument(path, std::vector<std::string>{format}, maxMemoryBytes) {}
 
 JsonDocument::JsonDocument(const std::filesystem::path& path,
-                           const std::vector<std::string>& formats)
+                           const std::vector<std::string>& formats, uint64_t maxMemoryBytes)
     : file_(path.string()) {
-  json_ = parseJson(readInputFile(path), file_);
+  json_ = readJsonFile(path, file_, maxMemoryBytes);
   const JsonCursor root = this->root();
   if (!json_.is_object()) root.fail("not a JSON object");
   const std::string& found = root["format"].string();

@@ -32,6 +32,13 @@ Solution readSolution(const JsonCursor& c);
 // The report's "run" object: version, commit, machine and date.
 nlohmann::json runToJson(const RunInfo& run);
 
+// The bytes of `solutions` solutions' per-object radiosity at every frame, as the solver holds
+// them (a Solution's 12 bytes an object and frame, held by every solve: at least one) and as a
+// report holds them (objects[i].radiosity: the JSON document and its text, with room for the
+// text's growth as it is dumped). From measured peaks of 2.35 GB for a solve report of 100
+// objects at 65,535 frames and 5.6 GB for its bench report.
+uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions);
+
 // A complete `strad solve` report: solutionToJson plus format, scene_hash, scene_path and run.
 nlohmann::json makeSolveReport(const Solution& solution, const Scene& scene,
                                const ReportContext& context);
@@ -60,10 +67,12 @@ void checkReportDestination(const std::string& destination);
 class JsonDocument {
  public:
   // Strict JSON (JsonCursor's parseJson) with "format": `format` (or one of `formats`), read
-  // from a regular file (readInputFile); throws InputError naming the file (and a JSON pointer)
-  // otherwise.
-  JsonDocument(const std::filesystem::path& path, const std::string& format);
-  JsonDocument(const std::filesystem::path& path, const std::vector<std::string>& formats);
+  // from a regular file (readJsonFile); throws InputError naming the file (and a JSON pointer)
+  // otherwise, and ResourceError when the document reaches `maxMemoryBytes` (0: no cap).
+  JsonDocument(const std::filesystem::path& path, const std::string& format,
+               uint64_t maxMemoryBytes = 0);
+  JsonDocument(const std::filesystem::path& path, const std::vector<std::string>& formats,
+               uint64_t maxMemoryBytes = 0);
   JsonDocument(const JsonDocument&) = delete;
   JsonDocument& operator=(const JsonDocument&) = delete;
 
