@@ -3,10 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <iostream>
 #include <regex>
 #include <sstream>
 
+#include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
 
 namespace strad {
@@ -47,7 +47,8 @@ bool CommandLine::parse(const std::vector<std::string>& arguments) {
   for (const std::string& argument : arguments) {
     if (argument == "--") break;
     if (argument == "--help" || argument == "-h") {
-      std::cout << helpText();
+      // Written directly: a stream that fails in its buffer loses the error's errno.
+      writeStdout(helpText());
       return false;
     }
   }

@@ -6,7 +6,6 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
-#include <iostream>
 #include <new>
 #include <string>
 
@@ -54,7 +53,7 @@ int dispatch(const std::vector<std::string>& arguments) {
   const std::string& command = arguments.front();
   const strad::Arguments rest(arguments.begin() + 1, arguments.end());
   if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
+    strad::writeStdout(kUsage);
     return 0;
   }
   if (command == "solve") return strad::runSolveCommand(rest);
