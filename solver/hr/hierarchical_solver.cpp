@@ -63,8 +63,8 @@ void HierarchicalSolver::solve(const Progress& progress) {
   // refines nothing at a converged solution ends the solve.
   bool solved = false, withinTolerance = false;
   while (linearSolve_.iterations() < uint64_t(state_.settings.maxIterations)) {
-    refiner_.beginPass(largestRadiosity());
     phase = Clock::now();
+    refiner_.beginPass(largestRadiosity());
     ++passes_;
     const uint64_t refined = refiner_.refine(linearSolve_.bytes(), [&] { reportProgress(); });
     timing_.refine_s += secondsSince(phase);

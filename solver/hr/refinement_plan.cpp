@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "solver/hr/link_transport.h"
+#include "solver/util/parallel.h"
 
 namespace strad {
 
@@ -46,9 +47,12 @@ bool RefinementPlanner::resamplesItsFrames(const Link& link) const {
 }
 
 bool RefinementPlanner::wantsRefinement(const Link& link) const {
+  return ownErrorAsks(link) && receiverStrays(link.receiver);
+}
+
+bool RefinementPlanner::ownErrorAsks(const Link& link) const {
   return state_.oracle.mustRefine(errorInReceiver(link, state_.hierarchy), threshold_, brightest_,
-                                  receiverBudget(link.receiver)) &&
-         receiverStrays(link.receiver);
+                                  receiverBudget(link.receiver));
 }
 
 void RefinementPlanner::linkMadeFor(uint32_t receiver) {
@@ -62,24 +66,41 @@ bool RefinementPlanner::receiverStrays(uint32_t e) const {
 void RefinementPlanner::collectStrays() {
   const Hierarchy& hierarchy = state_.hierarchy;
   const std::vector<Link>& links = state_.links;
+  // Only a receiver with a link that asks for its own error is looked up: the others' strays
+  // (infinite) are never read before a link made for them sets them so anyway. They are few
+  // once the solve settles, and each pass would otherwise walk every element.
+  std::vector<uint8_t> asks(links.size());
+  parallelFor(links.size(), [&](size_t i) { asks[i] = ownErrorAsks(links[i]); });
+  constexpr uint32_t kUnasked = ~0u;
+  std::vector<uint32_t> slot(hierarchy.size(), kUnasked);
+  std::vector<uint32_t> receivers;
+  for (size_t i = 0; i < links.size(); ++i)
+    if (asks[i] && slot[links[i].receiver] == kUnasked) {
+      slot[links[i].receiver] = uint32_t(receivers.size());
+      receivers.push_back(links[i].receiver);
+    }
   // c per receiver: its senders' mean radiosity weighted by form factor.
-  std::vector<double> formFactors(hierarchy.size(), 0.0);
-  std::vector<glm::dvec3> c(hierarchy.size(), glm::dvec3(0.0));
+  std::vector<double> formFactors(receivers.size(), 0.0);
+  std::vector<glm::dvec3> c(receivers.size(), glm::dvec3(0.0));
   for (const Link& link : links) {
-    formFactors[link.receiver] += double(link.formFactor);
-    c[link.receiver] += double(link.formFactor) * glm::dvec3(hierarchy[link.sender].radiosity);
+    const uint32_t k = slot[link.receiver];
+    if (k == kUnasked) continue;
+    formFactors[k] += double(link.formFactor);
+    c[k] += double(link.formFactor) * glm::dvec3(hierarchy[link.sender].radiosity);
   }
-  std::vector<glm::dvec3> strays(hierarchy.size(), glm::dvec3(0.0));
-  for (uint32_t e = 0; e < hierarchy.size(); ++e) {
-    if (formFactors[e] > 0) c[e] /= formFactors[e];
-    const double rho = maxComponent(state_.reflectance[hierarchy.faceOf(e)]);
-    strays[e] = 2 * rho * std::abs(1 - formFactors[e]) * c[e];
+  std::vector<glm::dvec3> strays(receivers.size());
+  for (size_t k = 0; k < receivers.size(); ++k) {
+    c[k] /= formFactors[k] > 0 ? formFactors[k] : 1.0;
+    const double rho = maxComponent(state_.reflectance[hierarchy.faceOf(receivers[k])]);
+    strays[k] = 2 * rho * std::abs(1 - formFactors[k]) * c[k];
   }
-  for (const Link& link : links)
-    strays[link.receiver] +=
-        link.errorMagnitude() * senderDeviation(link, hierarchy, c[link.receiver]);
-  strays_.resize(hierarchy.size());
-  for (uint32_t e = 0; e < hierarchy.size(); ++e) strays_[e] = float(maxComponent(strays[e]));
+  for (const Link& link : links) {
+    const uint32_t k = slot[link.receiver];
+    if (k != kUnasked) strays[k] += link.errorMagnitude() * senderDeviation(link, hierarchy, c[k]);
+  }
+  strays_.assign(hierarchy.size(), std::numeric_limits<float>::infinity());
+  for (size_t k = 0; k < receivers.size(); ++k)
+    strays_[receivers[k]] = float(maxComponent(strays[k]));
 }
 
 ReceiverBudget RefinementPlanner::receiverBudget(uint32_t e) const {

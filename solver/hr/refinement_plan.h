@@ -49,6 +49,8 @@ class RefinementPlanner {
   // the link (CompetingSplits::Overlay, and a form factor that does not vary in time).
   bool overlaysTake(const Link& link, const Refinement& plan) const;
   bool wantsRefinement(const Link& link) const;
+  // Whether the oracle asks for the link's refinement for its own error alone.
+  bool ownErrorAsks(const Link& link) const;
   bool senderTooCoarse(const Link& link) const;
   ReceiverBudget receiverBudget(uint32_t e) const;
   void collectBudgets();
