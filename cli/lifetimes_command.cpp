@@ -16,11 +16,11 @@ namespace strad {
 namespace {
 
 // Throws ResourceError (enforceMemoryCap) before the analyses of `links` more links would take
-// the solver's elements and links, the frame's links and the copy an analysis merges, and every
-// threshold's runs to the cap.
+// the solver's elements and links, the frame's links (in pair order, so no analysis copies
+// them) and every threshold's runs to the cap.
 void checkAnalysisMemory(const SolverSettings& settings, const HierarchicalSolver& solver,
                          const std::vector<LinkLifetimeAnalysis>& analyses, size_t links) {
-  uint64_t bytes = solver.bytes() + 2 * links * sizeof(FrameLink);
+  uint64_t bytes = solver.bytes() + links * sizeof(FrameLink);
   for (const LinkLifetimeAnalysis& analysis : analyses) bytes += analysis.runBytesForFrame(links);
   enforceMemoryCap(settings.maxMemoryBytes, bytes,
                    "the link lifetimes of " + std::to_string(links) + " links at " +

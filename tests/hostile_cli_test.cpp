@@ -475,14 +475,14 @@ TEST_CASE("link lifetimes at thresholds beyond --max-memory are exit 3 before th
           "[cli][hostile][memory]") {
   const TempDir dir;
   const std::string blocker = strad::test::sceneFile("analytic/blocker-passing.json");
-  // 2,000 thresholds keep a run per link each: over 100 bytes a run, some 200 links a frame.
+  // 4,000 thresholds keep a run per link each: 64 bytes a run, some 200 links a frame.
   std::string thresholds = "0.0001";
-  for (int i = 2; i <= 2000; ++i) thresholds += "," + std::to_string(0.0001 * i);
+  for (int i = 2; i <= 4000; ++i) thresholds += "," + std::to_string(0.0001 * i);
   const std::string lifetimes = "lifetimes " + shellArgument(blocker) + " --energy-threshold " +
                                 thresholds + kCoarse + " --report " + shellArgument(dir / "r.json");
   const Run run = runStrad(lifetimes + " --max-memory 30M", dir);
   requireOneErrorLine(run, 3, "resource limit: the link lifetimes of ");
-  CHECK(run.err.find(" links at 2000 energy thresholds (estimated): ") != std::string::npos);
+  CHECK(run.err.find(" links at 4000 energy thresholds (estimated): ") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "r.json"));
   CHECK(runStrad(lifetimes, dir).exitCode == 0);
 }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <compare>
 #include <stdexcept>
 #include <string>
 
 #include "solver/hr/hierarchical_solver.h"
 #include "solver/util/ratio.h"
-#include "solver/util/sampling.h"
 
 namespace strad {
 
@@ -22,21 +22,27 @@ double meanChannel(const Rgb& b) {
   return (double(b.x) + double(b.y) + double(b.z)) / 3.0;
 }
 
-uint64_t hashSurface(uint64_t seed, const SurfaceKey& k) {
-  return hashCombine(hashCombine(hashCombine(seed, k.face), k.level), k.path);
+// Orders links and runs by their pair: receiver, then sender.
+template <class A, class B>
+std::strong_ordering pairOrder(const A& a, const B& b) {
+  if (const auto byReceiver = a.receiver <=> b.receiver; byReceiver != 0) return byReceiver;
+  return a.sender <=> b.sender;
 }
 
-// Sorts by (receiver, sender) and merges links joining the same pair, adding their energies.
+// Whether each link's pair comes after the one before: sorted, each pair once.
+bool inPairOrder(const std::vector<FrameLink>& links) {
+  for (size_t i = 1; i < links.size(); ++i)
+    if (pairOrder(links[i - 1], links[i]) >= 0) return false;
+  return true;
+}
+
+// Sorts by pair and merges links joining the same pair, adding their energies.
 void mergeDuplicatePairs(std::vector<FrameLink>& links) {
-  auto byPair = [](const FrameLink& a, const FrameLink& b) {
-    if (a.receiver != b.receiver) return a.receiver < b.receiver;
-    return a.sender < b.sender;
-  };
-  std::sort(links.begin(), links.end(), byPair);
+  std::sort(links.begin(), links.end(),
+            [](const FrameLink& a, const FrameLink& b) { return pairOrder(a, b) < 0; });
   size_t kept = 0;
   for (size_t i = 0; i < links.size(); ++i) {
-    if (kept > 0 && links[kept - 1].receiver == links[i].receiver &&
-        links[kept - 1].sender == links[i].sender) {
+    if (kept > 0 && pairOrder(links[kept - 1], links[i]) == 0) {
       links[kept - 1].energy += links[i].energy;
       links[kept - 1].direct = links[kept - 1].direct || links[i].direct;
     } else {
@@ -70,6 +76,7 @@ std::vector<FrameLink> frameLinksOf(const Scene& scene, const HierarchicalSolver
     f.direct = emitsLight(scene, hierarchy, link.sender);
     links.push_back(f);
   }
+  mergeDuplicatePairs(links);
   return links;
 }
 
@@ -79,10 +86,6 @@ double LifetimeHistogram::constantFraction() const {
 
 double LinkLifetimes::coherenceBound() const {
   return ratioOrZero(double(linkFrames), double(runs));
-}
-
-size_t LinkLifetimeAnalysis::PairHash::operator()(const PairKey& k) const {
-  return size_t(hashSurface(hashSurface(0, k.receiver), k.sender));
 }
 
 LinkLifetimeAnalysis::LinkLifetimeAnalysis(int frames, double energyThreshold) {
@@ -96,8 +99,8 @@ bool LinkLifetimeAnalysis::continues(const OpenRun& run, double energy) const {
   return std::abs(energy - run.firstEnergy) <= result_.energyThreshold * std::abs(run.firstEnergy);
 }
 
-void LinkLifetimeAnalysis::close(const OpenRun& run) {
-  const int length = run.lastFrame - run.firstFrame + 1;
+void LinkLifetimeAnalysis::close(const OpenRun& run, int lastFrame) {
+  const int length = lastFrame - run.firstFrame + 1;
   LifetimeHistogram& h = run.direct ? result_.direct : result_.indirect;
   h.energy[length] += run.energySum / result_.frames;
   h.runs[length] += 1;
@@ -106,47 +109,50 @@ void LinkLifetimeAnalysis::close(const OpenRun& run) {
   result_.runs += 1;
 }
 
-void LinkLifetimeAnalysis::addFrame(std::vector<FrameLink> links) {
+void LinkLifetimeAnalysis::addFrame(const std::vector<FrameLink>& links) {
   if (nextFrame_ >= result_.frames)
     throw std::logic_error("more frames than the " + std::to_string(result_.frames) + " announced");
+  if (inPairOrder(links)) return addSortedFrame(links);
+  std::vector<FrameLink> sorted = links;
+  mergeDuplicatePairs(sorted);
+  addSortedFrame(sorted);
+}
+
+// One merge walk over the open runs and the frame's links, both in pair order.
+void LinkLifetimeAnalysis::addSortedFrame(const std::vector<FrameLink>& links) {
   const int frame = nextFrame_++;
-  mergeDuplicatePairs(links);
   result_.linkFrames += links.size();
+  std::vector<OpenRun> next;
+  next.reserve(links.size());
+  size_t o = 0;
   for (const FrameLink& link : links) {
-    auto [it, inserted] = open_.try_emplace(PairKey{link.receiver, link.sender});
-    OpenRun& run = it->second;
-    // Runs still open all reached the previous frame: the others were closed below.
-    if (!inserted && continues(run, link.energy)) {
-      run.lastFrame = frame;
-      run.energySum += link.energy;
-      continue;
+    // Runs whose pair comes before this link's are absent from this frame: they end.
+    while (o < open_.size() && pairOrder(open_[o], link) < 0) close(open_[o++], frame - 1);
+    if (o < open_.size() && pairOrder(open_[o], link) == 0) {
+      OpenRun run = open_[o++];
+      if (continues(run, link.energy)) {
+        run.energySum += link.energy;
+        next.push_back(run);
+        continue;
+      }
+      close(run, frame - 1);
     }
-    if (!inserted) close(run);
-    run = OpenRun{frame, frame, link.energy, link.energy, link.direct};
+    next.push_back({link.receiver, link.sender, frame, link.energy, link.energy, link.direct});
   }
-  // Links absent from this frame end their runs.
-  for (auto it = open_.begin(); it != open_.end();) {
-    if (it->second.lastFrame == frame) {
-      ++it;
-    } else {
-      close(it->second);
-      it = open_.erase(it);
-    }
-  }
+  while (o < open_.size()) close(open_[o++], frame - 1);
+  open_ = std::move(next);
 }
 
 uint64_t LinkLifetimeAnalysis::runBytesForFrame(size_t links) const {
-  // A node holds its key, its run, the next pointer and the cached hash, with malloc's header;
-  // a bucket is a pointer.
-  constexpr uint64_t kOpenRunBytes = sizeof(PairKey) + sizeof(OpenRun) + 2 * 8 + 16 + 8;
-  return (open_.size() + links) * kOpenRunBytes;
+  // The runs open from the frame before and the next frame's, one per link.
+  return (open_.size() + links) * sizeof(OpenRun);
 }
 
 LinkLifetimes LinkLifetimeAnalysis::finish() {
   if (nextFrame_ != result_.frames)
     throw std::logic_error("link lifetimes were given " + std::to_string(nextFrame_) + " of " +
                            std::to_string(result_.frames) + " frames");
-  for (const auto& [key, run] : open_) close(run);
+  for (const OpenRun& run : open_) close(run, result_.frames - 1);
   open_.clear();
   return result_;
 }

@@ -25,12 +25,12 @@
 // added.
 //
 // Memory is one open run per link of the previous frame plus the histogram: runs are closed as
-// frames go by.
+// frames go by. Open runs are kept in pair order, so that a frame's links (sorted once) are
+// matched to them by one merge walk, with no hashing or allocation per link.
 #pragma once
 
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <vector>
 
 #include "solver/hr/element.h"
@@ -56,7 +56,8 @@ struct FrameLink {
   bool direct = false;
 };
 
-// The links of a converged one-frame solver as FrameLinks, with their energies at that frame.
+// The links of a converged one-frame solver as FrameLinks, with their energies at that frame,
+// in pair order (receiver, then sender) and each pair once, as addFrame takes them.
 std::vector<FrameLink> frameLinksOf(const Scene& scene, const HierarchicalSolver& solver);
 
 // Energy (per frame of the animation) and number of runs for each run length, for direct or
@@ -84,35 +85,31 @@ class LinkLifetimeAnalysis {
  public:
   LinkLifetimeAnalysis(int frames, double energyThreshold);
 
-  // The links of the next frame, in any order.
-  void addFrame(std::vector<FrameLink> links);
+  // The links of the next frame, in any order; links joining the same pair count as one, with
+  // their energies added. Links in frameLinksOf's order are read as they are, others copied.
+  void addFrame(const std::vector<FrameLink>& links);
   // The bytes of runs addFrame holds at most for a frame of `links` links: those open from the
-  // frame before and one more per link (hash-map nodes and buckets). The copy of the links it
-  // merges is the caller's to count (freed on return, so one at a time over several analyses).
+  // frame before and one more per link. A copy of links out of order is the caller's to count
+  // (freed on return, so one at a time over several analyses).
   uint64_t runBytesForFrame(size_t links) const;
   // Closes the runs still open; throws std::logic_error if not every frame was added.
   LinkLifetimes finish();
 
  private:
-  struct PairKey {
-    SurfaceKey receiver, sender;
-    bool operator==(const PairKey&) const = default;
-  };
-  struct PairHash {
-    size_t operator()(const PairKey& k) const;
-  };
   struct OpenRun {
-    int firstFrame = 0, lastFrame = 0;
+    SurfaceKey receiver, sender;
+    int firstFrame = 0;
     double firstEnergy = 0, energySum = 0;
     bool direct = false;
   };
 
   bool continues(const OpenRun& run, double energy) const;
-  void close(const OpenRun& run);
+  void close(const OpenRun& run, int lastFrame);
+  void addSortedFrame(const std::vector<FrameLink>& links);
 
   LinkLifetimes result_;
   int nextFrame_ = 0;
-  std::unordered_map<PairKey, OpenRun, PairHash> open_;
+  std::vector<OpenRun> open_;  // the runs that reached the last frame added, in pair order
 };
 
 }  // namespace strad
