@@ -19,12 +19,13 @@ step() {
 
 main() {
   local start=$SECONDS
-  step "setup: installing missing packages and building Release into build/"
-  bash scripts/setup.sh
+  # scripts/paper_report times the run from it, the build included.
+  STRAD_WORKFLOW_START=$(date +%s)
+  export STRAD_WORKFLOW_START
+  step "setup: installing missing packages and building strad (Release) into build/"
+  bash scripts/setup.sh strad
   step "workflow: snakemake --snakefile workflow/Snakefile --cores 2 $*"
-  # scripts/paper_report dates the run from it.
-  STRAD_WORKFLOW_START=$(date +%s) snakemake --snakefile workflow/Snakefile --cores 2 \
-    --printshellcmds "$@"
+  snakemake --snakefile workflow/Snakefile --cores 2 --printshellcmds "$@"
   step "done in $((SECONDS - start)) s"
   echo
   /usr/bin/python3 scripts/paper_report --summary "$REPORTS"/{actor,light}-bench.json \

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs strad's Debian packages where missing (the build's, and Snakemake and matplotlib for
-# the workflow and its plots) and builds Release into build/.
-# Sourced by the README's commands; safe to run again.
+# the workflow and its plots) and builds Release into build/: every target, or those named
+# (`setup.sh strad`, the main job's, skips the tests, benchmarks and fuzzers).
+# Run by the README's commands; safe to run again.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -14,4 +15,4 @@ bash scripts/install_packages.sh bsdutils
 bash scripts/install_packages.sh --no-install-recommends snakemake python3-matplotlib
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j "$(nproc)"
+cmake --build build -j "$(nproc)" ${1:+--target "$@"}

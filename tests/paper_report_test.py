@@ -80,7 +80,8 @@ class Rendered(unittest.TestCase):
     def setUpClass(cls):
         cls.work = tempfile.mkdtemp(prefix="paper_report_test.")
         shutil.copytree(cls.reports, os.path.join(cls.work, "reports"))
-        cls.output = run(cls.work, "--reports", "reports", "--wall-time", str(WALL_TIME))
+        cls.output = run(cls.work, "--reports", "reports", "--wall-time", str(WALL_TIME),
+                         "--profile", "default")
         with open(os.path.join(cls.work, "reports", "paper.md")) as f:
             cls.paper = f.read()
 
@@ -284,6 +285,12 @@ class PaperFromFixtures(Rendered):
         self.assertEqual(listed, 10)
         self.assertIn("docs/spec-extensions.md", files)
         self.assertIn("took %d s up to it" % WALL_TIME, files)
+
+    def test_names_the_profile_and_the_time_at_the_top(self):
+        top = self.paper.split("\n## ")[0]
+        self.assertIn("with its `default` profile of sweeps", top)
+        self.assertIn("`--config profile=full`", top)
+        self.assertIn(", in %d s, build included" % WALL_TIME, top)
 
     def test_cites_no_issue_numbers(self):
         self.assertNotIn("issue", self.paper.lower())

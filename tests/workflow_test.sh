@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The Snakemake workflow (workflow/Snakefile) from the outside, in a temporary directory:
-#   workflow_test.sh dry-run REPO STRAD   the main job's dry run lists the expected jobs
+#   workflow_test.sh dry-run REPO STRAD   the main job's dry run lists the expected jobs, with
+#                                         the default profile and the full one
 #   workflow_test.sh sweep REPO STRAD     a tiny sweep (blocker-passing, 4 frames, a reference at
 #                                         modest settings, 2 runs per mode) runs through it, and
 #                                         a second run redoes nothing
@@ -32,12 +33,8 @@ case $what in
     # The repository's own config, every job forced: what the main job runs.
     ln -s "$repo/scenes" "$work/scenes"
     sed "s|^strad: .*|strad: $strad|" "$repo/workflow/config.yaml" >"$work/config.yaml"
-    snakemake_in --configfile "$work/config.yaml" -n -F --quiet >"$work/dry-run.txt" 2>&1 ||
-      { cat "$work/dry-run.txt"; exit 1; }
-    job_counts "$work/dry-run.txt" >"$work/counts.txt"
-    # 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and bf-overlay, 2 of volumes
-    # and bounded) sweep solves, and 2 of bf-receiver on the 2 small scenes; 2 x 3 doubling runs.
-    expect_counts "$work/counts.txt" "all 1
+    main_job_counts() {
+      echo "all 1
 bench 2
 direct_only 4
 doubling 6
@@ -46,7 +43,28 @@ paper 1
 reference 4
 render 2
 sweep 4
-sweep_run 104"
+sweep_run $1"
+    }
+    dry_run() {
+      snakemake_in --configfile "$work/config.yaml" -n -F --quiet "$@" >"$work/dry-run.txt" 2>&1 ||
+        { cat "$work/dry-run.txt"; exit 1; }
+      job_counts "$work/dry-run.txt" >"$work/counts.txt"
+    }
+    # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
+    # 2 time bases) sweep solves; 2 x 3 doubling runs.
+    dry_run
+    expect_counts "$work/counts.txt" "$(main_job_counts 40)"
+    # The full profile: 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and
+    # bf-overlay under 2 time bases, 2 of volumes and bounded) sweep solves, and 2 of
+    # bf-receiver on the 2 small scenes.
+    dry_run --config profile=full
+    expect_counts "$work/counts.txt" "$(main_job_counts 104)"
+    # An unknown profile is refused, with the known ones.
+    if snakemake_in --configfile "$work/config.yaml" -n --config profile=wide >"$work/wide.txt" 2>&1 ||
+      ! grep -q "profile 'wide' is not one of sweeps.profiles: default, full" "$work/wide.txt"; then
+      cat "$work/wide.txt"
+      exit 1
+    fi
     ;;
   sweep)
     # A copy of the binary, to make it newer below.
@@ -59,11 +77,13 @@ reference: {generation: 1, stride: 1, eps: 0.004, min_area: 0.02, grid_spacing: 
 sweeps:
   scenes: {blocker-passing: $repo/scenes/analytic/blocker-passing.json}
   threads: 1
-  error_levels: [0.05, 0.1]
-  modes:
-    static: {eps: [0.04, 0.02], min_area: [0.02], oracle: [bf]}
-    spacetime: {eps: [0.04, 0.02], min_area: [default], oracle: [bf],
-                time_basis: [constant, linear]}
+  profiles:
+    default:
+      error_levels: [0.05, 0.1]
+      modes:
+        static: {eps: [0.04, 0.02], min_area: [0.02], oracle: [bf]}
+        spacetime: {eps: [0.04, 0.02], min_area: [default], oracle: [bf],
+                    time_basis: [constant, linear]}
 main_job: {enabled: false}
 YAML
     snakemake_in --configfile "$work/config.yaml" -n --quiet >"$work/dry-run.txt" 2>&1 ||

@@ -22,9 +22,12 @@ reference_by_scene:
   cornell-moving: {min_area: 5.0e-6, grid_spacing: 0.025}
   blocker-blink: {min_area: 6.3e-6, grid_spacing: 0.05}
 
-# The sweeps: every scene below, each mode at every combination of its lists, one solve a job
-# (strad solve --reference), assembled by strad sweep --collect. Sized for the main job's budget
-# on 2 cores; workflow/README.md has a wider grid for a cluster.
+# The sweeps: every scene below, each mode at every combination of its lists in the profile's
+# grid, one solve a job (strad solve --reference), assembled by strad sweep --collect.
+# `profile` picks the grid: `default`, sized for the main job's 15 minutes on 2 cores, or
+# `full` (snakemake --config profile=full), every oracle and both time bases over three eps,
+# about 35 minutes on 2 cores or a cluster's (workflow/profiles/slurm).
+profile: default
 sweeps:
   scenes:
     actor: scenes/actor.json
@@ -34,38 +37,57 @@ sweeps:
     cornell-moving: scenes/cornell-moving.json
     blocker-blink: scenes/analytic/blocker-blink.json
   threads: 1            # per solve: two solves side by side on 2 cores time the same work alike
-  # Besides these, every sweep reports the error of frame by frame at its defaults (its run at
-  # eps 0.001 and the default min area); its default_runs name each mode's run at its defaults
-  # (space-time's at eps 0.0005). ACTOR's and LIGHT's fronts span about 8 to 21 %.
-  error_levels: [0.12, 0.15]
-  modes:
-    static:
-      eps: [0.002, 0.001, 0.0005]
-      # `default`: the scene-relative default (--min-area-fraction), 0.004 m^2 on ACTOR
-      min_area: [default]
-      oracle: [bf]
-    spacetime:
-      eps: [0.001, 0.0005, 0.00025]
-      min_area: [default]
-      # bf-overlay is bf with the other policy for competing subdivisions (overlays).
-      oracle: [bf, bf-uniform, bf-overlay, volumes, bounded, bf-receiver]
-      # Both time bases (docs/formulation.md, section 8) with the BF oracles, which differ in
-      # where they sample and how they split; the bounding and budget oracles keep the
-      # constant basis here, for the main job's time.
-      time_basis: [constant, linear]
-      time_basis_by_oracle:
-        volumes: [constant]
-        bounded: [constant]
-        bf-receiver: [constant]
-      # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M links
-      # at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at 0.002; bf at
-      # 0.001 takes 11 s; LIGHT, 1 thread: volumes 1137 s at eps 0.001).
-      eps_by_oracle:
-        volumes: [0.004, 0.002]
-        bounded: [0.004, 0.002]
-        bf-receiver: [0.004, 0.002]
-      scenes_by_oracle:
-        bf-receiver: [cornell-moving, blocker-blink]
+  # Besides each profile's error levels, every sweep reports the error of frame by frame at its
+  # defaults (its run at eps 0.001 and the default min area); its default_runs name each mode's
+  # run at its defaults (space-time's at eps 0.0005).
+  profiles:
+    # Each mode's default run and one coarser step (frame by frame eps 0.002, space-time 0.001),
+    # which bracket frame by frame's default error on every scene, with `bf` (space-time's
+    # default oracle) and `bf-uniform` under both time bases. Frame by frame's eps 0.0005 alone
+    # would take 6 of the 15 minutes (ACTOR 148 s, LIGHT 196 s on one thread).
+    default:
+      error_levels: [0.15]
+      modes:
+        static:
+          eps: [0.002, 0.001]
+          # `default`: the scene-relative default (--min-area-fraction), 0.004 m^2 on ACTOR
+          min_area: [default]
+          oracle: [bf]
+        spacetime:
+          eps: [0.001, 0.0005]
+          min_area: [default]
+          oracle: [bf, bf-uniform]
+          time_basis: [constant, linear]
+    # ACTOR's and LIGHT's fronts span about 8 to 21 % here.
+    full:
+      error_levels: [0.12, 0.15]
+      modes:
+        static:
+          eps: [0.002, 0.001, 0.0005]
+          min_area: [default]
+          oracle: [bf]
+        spacetime:
+          eps: [0.001, 0.0005, 0.00025]
+          min_area: [default]
+          # bf-overlay is bf with the other policy for competing subdivisions (overlays).
+          oracle: [bf, bf-uniform, bf-overlay, volumes, bounded, bf-receiver]
+          # Both time bases (docs/formulation.md, section 8) with the BF oracles, which differ
+          # in where they sample and how they split; the bounding and budget oracles keep the
+          # constant basis.
+          time_basis: [constant, linear]
+          time_basis_by_oracle:
+            volumes: [constant]
+            bounded: [constant]
+            bf-receiver: [constant]
+          # These refine far more at a given eps (ACTOR, 2 threads: volumes 100 s and 11.4M
+          # links at eps 0.001, bounded 85 s and 2.4M at 0.002, bf-receiver over 150 s at
+          # 0.002; bf at 0.001 takes 11 s; LIGHT, 1 thread: volumes 1137 s at eps 0.001).
+          eps_by_oracle:
+            volumes: [0.004, 0.002]
+            bounded: [0.004, 0.002]
+            bf-receiver: [0.004, 0.002]
+          scenes_by_oracle:
+            bf-receiver: [cornell-moving, blocker-blink]
 
 # The paper's comparison besides the sweeps: bench, lifetimes, doubling, direct-only solves,
 # side-by-side renders and reports/paper.md.

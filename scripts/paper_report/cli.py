@@ -17,6 +17,8 @@ def parse(argv):
     parser.add_argument("--wall-time", type=int,
                         help="seconds the main job took so far (default: since "
                              "$STRAD_WORKFLOW_START, when set)")
+    parser.add_argument("--profile", help="the workflow's profile of sweeps that made the "
+                        "reports (workflow/config.yaml), named in paper.md")
     parser.add_argument("--pick-frames", metavar="BENCH_REPORT",
                         help="print the frames to render for this bench report and exit")
     parser.add_argument("--summary", nargs="+", metavar="REPORT",
@@ -39,5 +41,5 @@ def main(argv=None):
     elif args.summary:
         print(summary(args.summary))
     else:
-        print(write_report(args.reports, wall_time(args.wall_time)))
+        print(write_report(args.reports, wall_time(args.wall_time), args.profile))
     return 0

@@ -5,9 +5,10 @@ from ..fronts import fronts_by_oracle
 from ..text import count, jump, megabytes, percent, seconds, speedup_cell, table, variant
 
 INTRODUCTION = (
-    "Every oracle of `strad --help` (docs/oracles.md) swept in space-time against the same "
-    "frame-by-frame runs and the same converged reference, as in section 1, the BF oracles "
-    "under both time bases (`+linear`: `--time-basis linear`, docs/formulation.md, section 8). "
+    "The space-time oracles swept (%s of `strad --help`'s, docs/oracles.md; the workflow's "
+    "`full` profile sweeps all) against the same frame-by-frame runs and the same converged "
+    "reference, as in section 1, the BF oracles under both time bases (`+linear`: "
+    "`--time-basis linear`, docs/formulation.md, section 8). "
     "The speedup of each is read off its own front (`equal_error_speedup_by_oracle`). The "
     "temporal jump is what pops where a point's time leaf changes (the whole change between "
     "frames, frame by frame), relative to the reference, mean over the reference frames.\n\n")
@@ -24,7 +25,9 @@ def section_oracles(sweeps, figures):
     sweeps = [(s, r) for s, r in sweeps if r.get("equal_error_speedup_by_oracle")]
     if not sweeps:
         return out + ["No sweep with several space-time oracles found.\n"]
-    out.append(INTRODUCTION)
+    oracles = sorted({r["settings"]["oracle"] for _, sweep in sweeps for r in sweep["runs"]
+                      if r["mode"] == "spacetime"})
+    out.append(INTRODUCTION % ", ".join("`%s`" % o for o in oracles))
     if figures.available():
         out.append("![Each oracle's front](%s)\n\n" % oracle_fronts(figures, sweeps))
     out.append("### Equal-error speedup over frame by frame, per oracle\n\n")
