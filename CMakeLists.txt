@@ -15,6 +15,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(tinyobjloader REQUIRED)  # no version: its version string "2rc10" fails any request
 find_package(TBB REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)  # the animated PNG writer's deflate and CRC (libpng has no APNG)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC 12 warns of overlapping memcpy in std::string concatenation at -O3, a false positive

@@ -1,10 +1,16 @@
-// strad render SCENE --mode static|spacetime|--side-by-side --frame K[,K...] --out FILE.png
-//   [--smooth] [--continuous-time] [--width W --height H] [--exposure X] [--difference-scale X]
-//   [settings]: the
-// solution at frame K seen from the scene's camera, written as an 8-bit sRGB PNG; with
-// --side-by-side, both modes' renderings and their difference in one image (the paper's Fig. 4).
-// Several frames share one solve, which matters for space-time: it solves the whole animation.
+// strad render SCENE --mode static|spacetime|--side-by-side (--frame K[,A-B...] --out FILE.png
+//   | --movie FILE.png|FILE.mp4 [--frame ...]) [--smooth] [--continuous-time] [--width W
+//   --height H] [--exposure X] [--difference-scale X] [settings]: the solution at frame K seen
+// from the scene's camera, written as an 8-bit sRGB PNG, or the frames in order as one movie;
+// with --side-by-side, both modes' renderings and their difference in one image (the paper's
+// Fig. 4). Several frames share one solve, which matters for space-time: it solves the whole
+// animation. The exposure is the same at every frame: one colour scale over a movie.
 
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +18,8 @@
 #include "baseline/solve.h"
 #include "cli/commands.h"
 #include "cli/solver_options.h"
+#include "solver/render/animated_png.h"
+#include "solver/render/ffmpeg_video.h"
 #include "solver/render/image.h"
 #include "solver/render/pinhole_camera.h"
 #include "solver/render/renderer.h"
@@ -40,10 +48,90 @@ std::string framePath(std::string destination, int frame) {
   return destination;
 }
 
+// --frame's list: frames and ranges A-B (both ends included), each frame once.
+std::vector<int> parseFrames(const std::string& text) {
+  const auto ranges =
+      parseList("--frame", text, [](const std::string& flag, const std::string& item) {
+        const size_t dash = item.find('-', 1);
+        if (dash == std::string::npos) {
+          const int k = parseInteger(flag, item, 0);
+          return std::pair(k, k);
+        }
+        const int first = parseInteger(flag, item.substr(0, dash), 0);
+        const int last = parseInteger(flag, item.substr(dash + 1), first);
+        return std::pair(first, last);
+      });
+  std::vector<int> frames;
+  std::set<int> seen;
+  for (const auto& [first, last] : ranges)
+    for (int k = first; k <= last; ++k) {
+      if (!seen.insert(k).second)
+        throw InputError("--frame",
+                         std::to_string(k) + " is given twice: each frame is rendered once");
+      frames.push_back(k);
+    }
+  return frames;
+}
+
+// How long a movie shows each frame, in milliseconds: the scene's duration / frames, or 1/25 s
+// when it has no duration; 1 ms to 65.535 s (an animated PNG's 16-bit delay).
+uint16_t frameMilliseconds(const Animation& animation) {
+  const double ms = animation.duration > 0 ? 1000.0 * animation.duration / animation.frames : 40;
+  return uint16_t(std::clamp(std::lround(ms), 1L, 65535L));
+}
+
+// Where rendered frames go: a PNG each, or one movie.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void add(int frame, const Image8& image) = 0;
+  virtual void finish() {}
+};
+
+class PngFiles : public FrameSink {
+ public:
+  explicit PngFiles(std::string destination) : destination_(std::move(destination)) {}
+  void add(int frame, const Image8& image) override {
+    writePng(image, framePath(destination_, frame));
+  }
+
+ private:
+  std::string destination_;
+};
+
+class AnimatedPngMovie : public FrameSink {
+ public:
+  AnimatedPngMovie(std::string destination, int width, int height, int frames, uint16_t ms)
+      : destination_(std::move(destination)), movie_(width, height, frames, ms, 1000) {}
+  void add(int, const Image8& image) override { movie_.addFrame(image); }
+  void finish() override { writeFileAtomically(destination_, movie_.bytes()); }
+
+ private:
+  std::string destination_;
+  AnimatedPng movie_;
+};
+
+class Mp4Movie : public FrameSink {
+ public:
+  Mp4Movie(std::string destination, int width, int height, uint16_t ms)
+      : destination_(std::move(destination)), video_(width, height, 1000, ms) {}
+  void add(int, const Image8& image) override { video_.addFrame(image); }
+  void finish() override { video_.finish(destination_); }
+
+ private:
+  std::string destination_;
+  FfmpegVideo video_;
+};
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 }  // namespace
 
 int runRenderCommand(const Arguments& arguments) {
-  std::string scenePath, destination;
+  std::string scenePath, destination, movie;
   std::optional<Mode> mode;
   std::vector<int> frames;
   float exposure = 1.0f, differenceScale = 4.0f;
@@ -51,28 +139,24 @@ int runRenderCommand(const Arguments& arguments) {
   RenderSettings render;
   SolverSettings settings;
   CommandLine commandLine(
-      "render SCENE --mode static|spacetime --frame K[,K...] --out FILE.png [options]",
+      "render SCENE --mode static|spacetime (--frame K[,K...] --out FILE.png | --movie FILE) "
+      "[options]",
       "Solves SCENE in one mode and writes frame K as seen from the scene's camera: each pixel\n"
       "shows the radiosity of the surface its central ray meets (black for nothing or the back\n"
       "of a face), times the exposure, clamped to [0, 1] and sRGB-encoded. static solves frame\n"
       "K alone, as the frame-by-frame baseline does; spacetime solves the whole animation.\n"
       "--side-by-side solves both and writes static | spacetime | their difference in one\n"
-      "image, as the paper's Fig. 4. Several frames share one space-time solve.");
+      "image, as the paper's Fig. 4. Several frames share one space-time solve. --movie writes\n"
+      "the frames in order as one movie, on one colour scale (the exposure), each shown for\n"
+      "the scene's duration / frames.");
   commandLine.addPositional("SCENE", "the scene file (strad-scene/1 JSON), with a camera",
                             &scenePath);
   addModeOption(commandLine, &mode);
-  commandLine.addOption("--frame", "K[,K...]",
+  commandLine.addOption("--frame", "K[,A-B...]",
                         "the frame to render, 0 to frames - 1, or a comma-separated list of "
-                        "frames (required)",
-                        [&frames](const std::string& v) {
-                          frames = parseDistinctList(
-                              "--frame", v,
-                              [](const std::string& flag, const std::string& item) {
-                                return parseInteger(flag, item, 0);
-                              },
-                              [](int k) { return std::to_string(k); },
-                              "each frame is rendered once, to its own file");
-                        });
+                        "frames and ranges A-B (required with --out; with --movie, every frame "
+                        "unless given)",
+                        [&frames](const std::string& v) { frames = parseFrames(v); });
   commandLine.addOption("--out", "FILE",
                         "the PNG to write, whole or not at all (required); with several "
                         "frames, " +
@@ -80,6 +164,18 @@ int runRenderCommand(const Arguments& arguments) {
                         [&destination](const std::string& v) {
                           if (v.empty() || v == "-") throw InputError("--out", "needs a file name");
                           destination = v;
+                        });
+  commandLine.addOption("--movie", "FILE",
+                        "write the frames as one movie, whole or not at all, instead of --out: "
+                        "FILE.png, an animated PNG (APNG) that browsers and Markdown viewers "
+                        "play, or FILE.mp4, H.264 made by ffmpeg, which must be on PATH",
+                        [&movie](const std::string& v) {
+                          if (!endsWith(v, ".png") && !endsWith(v, ".mp4"))
+                            throw InputError("--movie",
+                                             "expected FILE.png (an animated PNG) or "
+                                             "FILE.mp4, got \"" +
+                                                 v + "\"");
+                          movie = v;
                         });
   commandLine.addSwitch("--side-by-side",
                         "solve in both modes and write, left to right, the frame-by-frame and "
@@ -127,15 +223,28 @@ int runRenderCommand(const Arguments& arguments) {
     throw InputError("--mode", "not with --side-by-side, which renders both modes");
   if (!sideBySide && !mode)
     throw InputError("--mode", "missing (static or spacetime, or --side-by-side)");
-  if (frames.empty()) throw InputError("--frame", "missing (the frame to render)");
-  if (destination.empty()) throw InputError("--out", "missing (the PNG to write)");
-  if (frames.size() > 1 && destination.find(kFramePlaceholder) == std::string::npos)
-    throw InputError("--out", "needs " + kFramePlaceholder +
-                                  " in the file name when --frame lists several frames");
-  for (int frame : frames) checkReportDestination(framePath(destination, frame));
+  if (!movie.empty() && !destination.empty())
+    throw InputError("--out", "not with --movie, which writes the frames as one file");
+  if (movie.empty()) {
+    if (frames.empty()) throw InputError("--frame", "missing (the frame to render)");
+    if (destination.empty()) throw InputError("--out", "missing (the PNG to write, or --movie)");
+    if (frames.size() > 1 && destination.find(kFramePlaceholder) == std::string::npos)
+      throw InputError("--out", "needs " + kFramePlaceholder +
+                                    " in the file name when --frame lists several frames");
+    for (int frame : frames) checkReportDestination(framePath(destination, frame));
+  } else {
+    checkReportDestination(movie);
+    if (endsWith(movie, ".mp4")) requireFfmpeg("--movie");
+  }
 
   const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
-  for (int frame : frames) checkNotAnInput(framePath(destination, frame), scene.sourceFiles);
+  if (!movie.empty()) {
+    checkNotAnInput(movie, scene.sourceFiles);
+    if (frames.empty())
+      for (int k = 0; k < scene.animation.frames; ++k) frames.push_back(k);
+  }
+  for (int frame : frames)
+    if (movie.empty()) checkNotAnInput(framePath(destination, frame), scene.sourceFiles);
   if (!scene.camera) throw InputError(scenePath, "the scene has no camera to render from");
   try {
     PinholeCamera(*scene.camera, render.width, render.height);
@@ -151,10 +260,27 @@ int runRenderCommand(const Arguments& arguments) {
                                             : "frames 0 to " + std::to_string(frameCount - 1)) +
                            ")");
 
-  enforceMemoryCap(settings.maxMemoryBytes,
-                   estimatedFrameBytes(render.width, render.height, sideBySide),
-                   "the images of a frame of " + std::to_string(render.width) + " x " +
-                       std::to_string(render.height) + " pixels (estimated)");
+  const int imageWidth = sideBySide ? sideBySideWidth(render.width) : render.width;
+  const bool animatedPng = endsWith(movie, ".png");
+  enforceMemoryCap(
+      settings.maxMemoryBytes,
+      estimatedFrameBytes(render.width, render.height, sideBySide) +
+          (animatedPng ? AnimatedPng::boundBytes(imageWidth, render.height, int(frames.size()))
+                       : 0),
+      (animatedPng ? "the animated PNG of " + std::to_string(frames.size()) +
+                         " frames and the images of a frame of "
+                   : std::string("the images of a frame of ")) +
+          std::to_string(render.width) + " x " + std::to_string(render.height) +
+          " pixels (estimated)");
+  const uint16_t ms = frameMilliseconds(scene.animation);
+  std::unique_ptr<FrameSink> sink;
+  if (movie.empty())
+    sink = std::make_unique<PngFiles>(destination);
+  else if (animatedPng)
+    sink = std::make_unique<AnimatedPngMovie>(movie, imageWidth, render.height, int(frames.size()),
+                                              ms);
+  else
+    sink = std::make_unique<Mp4Movie>(movie, imageWidth, render.height, ms);
   const ThreadLimit threads(settings.threads);
   const SolveSetup setup(scene, settings);
   // Static frames are solved one at a time, each freed before the next; a space-time solve
@@ -171,8 +297,9 @@ int runRenderCommand(const Arguments& arguments) {
         image = sideBySide ? composeSideBySide(image, spaceTimeImage, differenceScale)
                            : std::move(spaceTimeImage);
       }
-      writePng(toneMap(image, exposure), framePath(destination, frame));
+      sink->add(frame, toneMap(image, exposure));
     }
+    sink->finish();
   };
   if (sideBySide || mode == Mode::SpaceTime)
     solveSpaceTime(setup, {},

@@ -29,7 +29,7 @@ strad_add_layer(strad_analysis analysis)
 target_link_libraries(strad_analysis PUBLIC strad_hr)
 
 strad_add_layer(strad_render render)
-target_link_libraries(strad_render PUBLIC strad_analysis PRIVATE PNG::PNG)
+target_link_libraries(strad_render PUBLIC strad_analysis PRIVATE PNG::PNG ZLIB::ZLIB)
 
 # The commit is recorded at build time: the generated file is rewritten when HEAD changes.
 set(STRAD_BUILD_COMMIT ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp)

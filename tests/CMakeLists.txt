@@ -3,7 +3,8 @@ include(Catch)
 
 file(GLOB STRAD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(strad_tests test_main.cpp ${STRAD_TEST_SOURCES})
-target_link_libraries(strad_tests PRIVATE strad_baseline strad_render strad_report Catch2::Catch2)
+target_link_libraries(strad_tests PRIVATE strad_baseline strad_render strad_report Catch2::Catch2
+                      ZLIB::ZLIB)
 target_compile_definitions(strad_tests PRIVATE STRAD_BINARY="$<TARGET_FILE:strad>"
                            STRAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strad_tests strad)

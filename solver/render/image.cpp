@@ -89,16 +89,20 @@ Image8 readPng(const std::filesystem::path& path) {
 
 uint64_t estimatedFrameBytes(int width, int height, bool sideBySide) {
   const uint64_t pixels = uint64_t(width) * uint64_t(height);
-  const uint64_t composed = sideBySide ? (3 * uint64_t(width) + 2 * kPanelGap) * height : pixels;
+  const uint64_t composed = sideBySide ? uint64_t(sideBySideWidth(width)) * height : pixels;
   const uint64_t linear = (sideBySide ? 2 * pixels + composed : pixels) * sizeof(Rgb);
   return linear + 2 * 3 * composed;
+}
+
+int sideBySideWidth(int width) {
+  return 3 * width + 2 * kPanelGap;
 }
 
 Image composeSideBySide(const Image& a, const Image& b, float differenceScale) {
   if (a.width() != b.width() || a.height() != b.height())
     throw std::invalid_argument("composeSideBySide: images of different sizes");
   const int w = a.width();
-  Image out(3 * w + 2 * kPanelGap, a.height());
+  Image out(sideBySideWidth(w), a.height());
   for (int y = 0; y < a.height(); ++y)
     for (int x = 0; x < w; ++x) {
       out.at(x, y) = a.at(x, y);

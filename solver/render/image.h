@@ -50,6 +50,9 @@ Image8 readPng(const std::filesystem::path& path);
 // 8-bit image: PNG's compression can gain nothing on noise).
 uint64_t estimatedFrameBytes(int width, int height, bool sideBySide);
 
+// The width of a side-by-side comparison of two images `width` wide.
+int sideBySideWidth(int width);
+
 // Three panels left to right, separated by black gaps: a, b, and |a - b| times
 // differenceScale (per channel), for comparing the frame-by-frame and space-time renderings of
 // a frame. The images must have the same size.
