@@ -286,6 +286,23 @@ class PaperFromFixtures(Rendered):
         self.assertIn("docs/spec-extensions.md", files)
         self.assertIn("took %d s up to it" % WALL_TIME, files)
 
+    def test_links_the_movies_that_exist_next_to_flicker_and_frames(self):
+        work = tempfile.mkdtemp(prefix="paper_report_test.movies.")
+        try:
+            shutil.copytree(self.reports, os.path.join(work, "reports"))
+            os.makedirs(os.path.join(work, "reports", "movies"))
+            open(os.path.join(work, "reports", "movies", "actor-side-by-side.png"), "w").close()
+            run(work, "--reports", "reports")
+            with open(os.path.join(work, "reports", "paper.md")) as f:
+                paper = f.read()
+        finally:
+            shutil.rmtree(work)
+        link = "[ACTOR](movies/actor-side-by-side.png)"
+        self.assertIn(link, section(paper, 1))
+        self.assertIn(link, section(paper, 8))
+        self.assertNotIn("[LIGHT](movies/", paper)  # none for LIGHT
+        self.assertNotIn("movies/", self.paper)     # none without movies
+
     def test_names_the_profile_and_the_time_at_the_top(self):
         top = self.paper.split("\n## ")[0]
         self.assertIn("with its `default` profile of sweeps", top)

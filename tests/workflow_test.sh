@@ -39,6 +39,7 @@ bench 2
 direct_only 4
 doubling 6
 lifetimes 2
+movie 2
 paper 1
 reference 4
 render 2

@@ -41,6 +41,10 @@ def frame_path(reports, scene, frame):
     return os.path.join(reports, "frames", "%s-frame-%d.png" % (scene, frame))
 
 
+def movie_path(reports, scene):
+    return os.path.join(reports, "movies", "%s-side-by-side.png" % scene)
+
+
 def found(path_of, reports, scenes):
     """(scene, report) of every scene whose report path_of(reports, scene) exists."""
     return [(s, r) for s in scenes for r in [load(path_of(reports, s))] if r]

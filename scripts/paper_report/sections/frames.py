@@ -2,7 +2,7 @@
 
 import os
 
-from ..reports import frame_path
+from ..reports import frame_path, movie_path
 from ..text import percent
 
 INTRODUCTION = (
@@ -10,6 +10,20 @@ INTRODUCTION = (
     "(times 4, before the same exposure), rendered with `strad render "
     "--side-by-side --smooth` at 320 x 240. The frames are where the modes differ "
     "most and one from the middle of the animation.\n\n")
+
+
+MOVIES = (
+    "Every frame, side by side as in section 8 (frame by frame | space-time | difference, on "
+    "one colour scale over the animation, 160 x 120 a panel, `strad render --side-by-side "
+    "--smooth --movie`; animated PNGs, which a browser plays): "
+    "%s.\n\n")
+
+
+def movie_links(reports, scenes):
+    """The sentence linking the scenes' movies that exist, or "" when none does."""
+    links = ["[%s](%s)" % (scene.upper(), os.path.relpath(movie_path(reports, scene), reports))
+             for scene in scenes if os.path.exists(movie_path(reports, scene))]
+    return MOVIES % ", ".join(links) if links else ""
 
 
 def pick_frames(bench):
@@ -36,4 +50,5 @@ def section_frames(reports, benches):
                     os.path.relpath(path, reports)))
     if not found:
         out.append("Not rendered.\n")
+    out.append(movie_links(reports, [scene for scene, _ in benches]))
     return out

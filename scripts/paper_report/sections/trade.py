@@ -4,6 +4,7 @@ from ..figures.sweeps import pareto
 from ..fronts import pooled_front
 from ..paper import PAPER
 from ..reports import load_reference
+from .frames import movie_links
 from ..text import (count, describe_settings, jump, mode_name, oracle_of, percent, seconds,
                     speedup_cell, table)
 
@@ -39,7 +40,7 @@ JOBS_NOTE = ("In the workflow each solve is a job of its own, a process with one
              "(`sweeps.threads` in workflow/config.yaml), two at a time on 2 cores.\n")
 
 
-def section_trade(sweeps, figures):
+def section_trade(sweeps, figures, reports):
     out = ["## 1. The speed/accuracy trade, against converged references\n\n"]
     if not sweeps:
         return out + ["No sweep report found (reports/sweeps/SCENE-sweep.json).\n"]
@@ -53,6 +54,7 @@ def section_trade(sweeps, figures):
     out.append(defaults_table(sweeps))
     out.append(references_table(sweeps))
     out.append(REFERENCE_NOTE)
+    out.append(movie_links(reports, [scene for scene, _ in sweeps]))
     out.append("### Every run\n\n")
     out.append(runs_table(sweeps))
     out.append(JOBS_NOTE)
