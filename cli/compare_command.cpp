@@ -27,7 +27,8 @@ int runCompareCommand(const Arguments& arguments) {
       "regresses, 2 when the reports are unreadable or not comparable, or a limit is given\n"
       "that does not apply to their kind. Time differences under 10 ms and peak RSS\n"
       "differences under 1 MiB never count as regressions; neither do error differences under\n"
-      "0.001.");
+      "0.001. The work (form factors, shadow rays, links) is checked for every kind:\n"
+      "--max-work-growth.");
   commandLine.addPositional("BASE", "the reference report", &basePath);
   commandLine.addPositional("NEW", "the report to check against BASE", &newPath);
   // The limits given: each flag, the kinds of report it applies to and their names.
@@ -78,6 +79,16 @@ int runCompareCommand(const Arguments& arguments) {
            "fail when a run's max_rel_rms against the reference exceeds X times BASE's run at the "
            "same settings",
            "> 0", parsePositiveNumber, &limits.maxRunErrorGrowth, ": errors are deterministic");
+  addLimit("--max-work-growth",
+           {ReportKind::Solve, ReportKind::Bench, ReportKind::Lifetimes, ReportKind::Sweep},
+           "fail when NEW's form_factors, rays or links (of a solve, or of each sweep run) exceed "
+           "X times BASE's",
+           "> 0", parsePositiveNumber, &limits.maxWorkGrowth, ": counts are deterministic");
+  commandLine.addSwitch("--machine-independent",
+                        "check only what does not depend on the machine (errors, counts, "
+                        "hierarchy_bytes, table1 shares): times, speedups and peak RSS are "
+                        "printed, not checked, as on a CI machine",
+                        &limits.machineIndependent);
   if (!commandLine.parse(arguments)) return 0;
 
   const std::vector<std::string> formats = {kReportFormat, kSweepFormat};

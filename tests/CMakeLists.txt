@@ -20,6 +20,10 @@ foreach(check dry-run sweep)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow_test.sh ${check} ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:strad>)
 endforeach()
+# Regression tracking: a tiny sweep's errors and work (form factors, shadow rays, links)
+# against the committed one (scripts/regression.sh, tests/data/regression/).
+add_test(NAME "regression: a tiny sweep's errors and work against the committed one"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regression.sh check $<TARGET_FILE:strad>)
 # scripts/paper_report on hand-written reports (tests/data/paper_report/), with Debian's python3.
 add_test(NAME "paper_report: paper.md from fixture reports"
          COMMAND /usr/bin/python3 -m unittest -v paper_report_test

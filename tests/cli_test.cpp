@@ -367,6 +367,33 @@ TEST_CASE("strad compare: within limits, slower, bigger, and not comparable", "[
     CHECK(runStrad("compare " + pair, dir).exitCode == 1);
     CHECK(runStrad("compare " + pair + " --max-memory-growth 1.3", dir).exitCode == 0);
   }
+  SECTION("more work: shadow rays, form factors or links beyond 1.1x, named") {
+    for (const char* count : {"rays", "form_factors", "links"}) report["counts"][count] = 1000;
+    writeJson(base, report);
+    for (const char* count : {"rays", "form_factors", "links"}) {
+      INFO(count);
+      json grown = report;
+      grown["counts"][count] = 1050;
+      writeJson(other, grown);
+      CHECK(runStrad("compare " + pair, dir).exitCode == 0);
+      grown["counts"][count] = 1200;
+      writeJson(other, grown);
+      const Run run = runStrad("compare " + pair, dir);
+      CHECK(run.exitCode == 1);
+      CHECK(run.out.find("counts." + std::string(count)) != std::string::npos);
+      CHECK(runStrad("compare " + pair + " --max-work-growth 1.5", dir).exitCode == 0);
+    }
+  }
+  SECTION("machine-independent: times and peak RSS shown, not checked") {
+    report["timing"]["total_s"] = 30.0;
+    report["memory"]["peak_rss_bytes"] = report["memory"]["peak_rss_bytes"].get<double>() * 10;
+    writeJson(other, report);
+    CHECK(runStrad("compare " + pair, dir).exitCode == 1);
+    CHECK(runStrad("compare " + pair + " --machine-independent", dir).exitCode == 0);
+    report["counts"]["links"] = report["counts"]["links"].get<double>() * 2;
+    writeJson(other, report);
+    CHECK(runStrad("compare " + pair + " --machine-independent", dir).exitCode == 1);
+  }
   SECTION("changed radiosity is shown, and fails only when asked to") {
     report["objects"][1]["radiosity"][1] = {0.8, 0.8, 0.8};
     writeJson(other, report);

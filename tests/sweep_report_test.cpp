@@ -53,6 +53,9 @@ SweepRun run(Mode mode, double eps, double seconds, double error) {
   r.solution.settings.threads = 1;
   r.solution.timing.total_s = seconds;
   r.solution.counts.elements = 100;
+  r.solution.counts.links = 500;
+  r.solution.counts.rays = 1000;
+  r.solution.counts.formFactors = 250;
   r.solution.peakRssBytes = 1 << 20;
   r.solution.peakRssSource = "VmHWM";
   r.accuracy.error = RadiosityDifference::of({error / 2, error});
@@ -199,6 +202,13 @@ TEST_CASE("strad compare of sweeps: exit 1 when a speedup drops or an error grow
   CHECK(slower.exitCode == 1);
   CHECK(slower.out.find("REGRESSION") != std::string::npos);
   CHECK(compare(sweepWith(10, 0.1), " --max-speedup-drop 2.5").exitCode == 0);
+  // Times are not checked machine-independently; a run's work is.
+  CHECK(compare(sweepWith(10, 0.1), " --machine-independent").exitCode == 0);
+  nlohmann::json moreWork = sweepWith(5, 0.1);
+  moreWork["runs"][2]["counts"]["rays"] = 2000;
+  const test::Run work = compare(moreWork, " --machine-independent");
+  CHECK(work.exitCode == 1);
+  CHECK(work.out.find("counts.rays") != std::string::npos);
   // The static default run's error 5 % larger at the same settings.
   CHECK(compare(sweepWith(5, 0.105)).exitCode == 1);
   CHECK(compare(sweepWith(5, 0.105), " --max-run-error-growth 1.1").exitCode == 0);

@@ -55,6 +55,24 @@ void addRow(Comparison& comparison, std::string metric, std::optional<double> ba
   comparison.rows.push_back({std::move(metric), base, current, "", false});
 }
 
+}  // namespace
+
+void addCountRows(Comparison& comparison, const std::string& prefix, const Counts& base,
+                  const Counts& current, const ComparisonLimits& limits) {
+  const auto baseCounts = namedValues(base), newCounts = namedValues(current);
+  for (size_t i = 0; i < baseCounts.size(); ++i) {
+    const std::string& key = baseCounts[i].key;
+    const std::string metric = prefix + "counts." + key;
+    if (std::find(std::begin(kWorkCounts), std::end(kWorkCounts), key) != std::end(kWorkCounts))
+      addCheckedRow(comparison, metric, baseCounts[i].value, newCounts[i].value,
+                    limits.maxWorkGrowth, 0);
+    else
+      addRow(comparison, metric, baseCounts[i].value, newCounts[i].value);
+  }
+}
+
+namespace {
+
 void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
                       const std::string& prefix, const ComparisonLimits& limits,
                       Comparison& comparison) {
@@ -66,21 +84,25 @@ void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
     comparison.notes.push_back(prefix + "mode: BASE " + modeName(base.mode) + ", NEW " +
                                modeName(current.mode));
 
-  addCheckedRow(comparison, prefix + "timing.total_s", base.timing.total_s, current.timing.total_s,
-                limits.maxSlowdown, ComparisonLimits::kTimeFloor_s);
+  if (limits.machineIndependent)
+    addRow(comparison, prefix + "timing.total_s", base.timing.total_s, current.timing.total_s);
+  else
+    addCheckedRow(comparison, prefix + "timing.total_s", base.timing.total_s,
+                  current.timing.total_s, limits.maxSlowdown, ComparisonLimits::kTimeFloor_s);
   const auto basePhases = namedValues(base.timing), newPhases = namedValues(current.timing);
   for (size_t i = 1; i < basePhases.size(); ++i)  // after total_s
     addRow(comparison, prefix + "timing." + basePhases[i].key, basePhases[i].value,
            newPhases[i].value);
-  addCheckedRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
-                double(current.peakRssBytes), limits.maxMemoryGrowth,
-                ComparisonLimits::kRssFloorBytes);
+  if (limits.machineIndependent)
+    addRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
+           double(current.peakRssBytes));
+  else
+    addCheckedRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
+                  double(current.peakRssBytes), limits.maxMemoryGrowth,
+                  ComparisonLimits::kRssFloorBytes);
   addCheckedRow(comparison, prefix + "memory.hierarchy_bytes", double(base.hierarchyBytes),
                 double(current.hierarchyBytes), limits.maxMemoryGrowth, 0);
-  const auto baseCounts = namedValues(base.counts), newCounts = namedValues(current.counts);
-  for (size_t i = 0; i < baseCounts.size(); ++i)
-    addRow(comparison, prefix + "counts." + baseCounts[i].key, baseCounts[i].value,
-           newCounts[i].value);
+  addCountRows(comparison, prefix, base.counts, current.counts, limits);
 
   RadiosityDifference difference;
   try {

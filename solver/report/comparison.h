@@ -22,6 +22,12 @@ struct ComparisonLimits {
   double maxSpeedupDrop = 1.25;     // BASE equal-error speedup / NEW's
   // Lifetimes reports: a table1 share, deterministic at the same settings, in [0, 1].
   double maxTable1Drop = 0.01;  // BASE share - NEW share
+  // Every kind: the work a solve does (form factors, shadow rays, links), deterministic at the
+  // same settings whatever the machine and thread count.
+  double maxWorkGrowth = 1.10;  // NEW count / BASE count, for each of kWorkCounts
+  // Checks only what does not depend on the machine: times and peak RSS are shown, unchecked
+  // (CI machines are noisy; times are the benchmarks' to judge).
+  bool machineIndependent = false;
   // Off by default: a better solver legitimately changes its radiosity.
   std::optional<double> maxRadiosityChange;  // rel RMS of NEW's radiosity against BASE's
 
@@ -30,6 +36,9 @@ struct ComparisonLimits {
   static constexpr double kRssFloorBytes = 1 << 20;
   static constexpr double kErrorFloor = 1e-3;
 };
+
+// The counts that --max-work-growth checks (their report keys).
+inline constexpr const char* kWorkCounts[] = {"form_factors", "rays", "links"};
 
 struct ComparisonRow {
   std::string metric;
@@ -67,6 +76,11 @@ Comparison compareReports(const JsonDocument& base, const JsonDocument& current,
 // are malformed or not comparable (scene_hash, reference settings, no run of BASE in NEW).
 Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
                          const ComparisonLimits& limits);
+
+// Rows of every count of two solutions under `prefix`, those of kWorkCounts checked against
+// limits.maxWorkGrowth.
+void addCountRows(Comparison& comparison, const std::string& prefix, const Counts& base,
+                  const Counts& current, const ComparisonLimits& limits);
 
 // The table printed by `strad compare`: metric, base, new, ratio, limit, then notes and verdict.
 std::string formatComparison(const Comparison& comparison);

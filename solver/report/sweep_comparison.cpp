@@ -38,6 +38,8 @@ size_t compareRuns(const SweepReport& base, const SweepReport& current,
                                false});
     comparison.rows.push_back({runLabel(run.solution) + ": flicker", run.accuracy.flicker,
                                now.accuracy.flicker, "", false});
+    addCountRows(comparison, runLabel(run.solution) + ": ", run.solution.counts,
+                 now.solution.counts, limits);
   }
   return matched;
 }
@@ -60,7 +62,7 @@ void compareLevels(const SweepReport& base, const SweepReport& current,
       continue;
     }
     ComparisonRow row{levelLabel(level), b, c, "", false};
-    if (b && c) {
+    if (b && c && !limits.machineIndependent) {
       row.limit = ">= base / " + formatNumber(limits.maxSpeedupDrop);
       row.regressed = *c < *b / limits.maxSpeedupDrop;
     }
