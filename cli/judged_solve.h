@@ -2,7 +2,9 @@
 // `strad solve --reference` and `strad sweep` share.
 #pragma once
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "solver/analysis/reference_error.h"
 #include "solver/hr/solve_setup.h"
@@ -45,5 +47,32 @@ void warnIfReferenceTooCoarse(double error, const LoadedReference& reference,
                               const std::string& run);
 
 JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference);
+
+inline Solution& solutionOf(Solution& run) {
+  return run;
+}
+inline Solution& solutionOf(JudgedSolution& run) {
+  return run.solution;
+}
+
+// Runs solve() `repeats` times and returns the run of median total_s (the lower middle one for
+// an even count), every run's total_s in its repeatTotals_s when there were several. The
+// numbers are the same at every run (solves are deterministic); only the times differ, and one
+// time is noisy on a shared machine.
+template <typename Solve>
+auto medianRun(int repeats, Solve solve) {
+  std::vector<decltype(solve())> runs;
+  std::vector<double> totals;
+  for (int i = 0; i < repeats; ++i) {
+    runs.push_back(solve());
+    totals.push_back(solutionOf(runs.back()).timing.total_s);
+  }
+  std::vector<size_t> order(runs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return totals[a] < totals[b]; });
+  auto median = std::move(runs[order[(order.size() - 1) / 2]]);
+  if (repeats > 1) solutionOf(median).repeatTotals_s = totals;
+  return median;
+}
 
 }  // namespace strad

@@ -8,9 +8,17 @@
 
 namespace strad {
 
+namespace {
+
+// More would be a typo: a solve is timed well enough by its median of a few.
+constexpr int kMaxRepeats = 100;
+
+}  // namespace
+
 int runSolveCommand(const Arguments& arguments) {
   std::string scenePath, destination = "-", referencePath;
   std::optional<Mode> mode;
+  int repeats = 1;
   SolverSettings settings;
   CommandLine commandLine(
       "solve SCENE --mode static|spacetime [--report FILE] [--reference FILE] [options]",
@@ -25,25 +33,33 @@ int runSolveCommand(const Arguments& arguments) {
   addReferenceOption(commandLine, &referencePath,
                      "a strad-reference/1 file of SCENE (strad reference): judge the solution "
                      "against it at its frames and add \"accuracy\" to the report");
+  commandLine.addOption(
+      "--repeat", "N",
+      "solve N times and report the run of median total time, with every "
+      "run's in timing.repeat_total_s: the numbers are the same at each run, "
+      "the times are not (1 to 100; default 1)",
+      [&repeats](const std::string& v) { repeats = parseInteger("--repeat", v, 1, kMaxRepeats); });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
   if (!mode) throw InputError("--mode", "missing (static or spacetime)");
   if (!referencePath.empty()) refuseInputAsReport(destination, {referencePath});
-  solveAndReport(scenePath, settings, destination, 1,
-                 [&](const Scene& scene, const ReportContext& context) {
-                   if (referencePath.empty()) {
-                     const SolveSetup setup(scene, settings);
-                     return makeSolveReport(solveInMode(setup, *mode), scene, context);
-                   }
-                   // Read before solving: a bad reference must not cost a solve.
-                   const LoadedReference reference(referencePath, scene, settings);
-                   const SolveSetup setup(scene, settings);
-                   const JudgedSolution judged = solveJudged(setup, *mode, reference);
-                   nlohmann::json report = makeSolveReport(judged.solution, scene, context);
-                   report["accuracy"] =
-                       accuracyToJson(judged.accuracy, reference.summary, judged.evaluationSeconds);
-                   return report;
-                 });
+  solveAndReport(
+      scenePath, settings, destination, 1, [&](const Scene& scene, const ReportContext& context) {
+        if (referencePath.empty()) {
+          const SolveSetup setup(scene, settings);
+          const Solution solution = medianRun(repeats, [&] { return solveInMode(setup, *mode); });
+          return makeSolveReport(solution, scene, context);
+        }
+        // Read before solving: a bad reference must not cost a solve.
+        const LoadedReference reference(referencePath, scene, settings);
+        const SolveSetup setup(scene, settings);
+        const JudgedSolution judged =
+            medianRun(repeats, [&] { return solveJudged(setup, *mode, reference); });
+        nlohmann::json report = makeSolveReport(judged.solution, scene, context);
+        report["accuracy"] =
+            accuracyToJson(judged.accuracy, reference.summary, judged.evaluationSeconds);
+        return report;
+      });
   return 0;
 }
 

@@ -222,6 +222,30 @@ TEST_CASE("a report into a directory that does not exist is refused before solvi
   CHECK_FALSE(fs::exists(dir / "missing-dir"));
 }
 
+TEST_CASE("strad solve --repeat N: the same numbers, timed as the median of N runs", "[cli]") {
+  TempDir dir;
+  const std::string solve = "solve '" + strad::test::sceneFile("analytic/blocker-crossing.json") +
+                            "' --mode spacetime --threads 1 --eps 0.01 ";
+  const fs::path once = dir / "once.json", thrice = dir / "thrice.json";
+  REQUIRE(runStrad(solve + "--report '" + once.string() + "'", dir).exitCode == 0);
+  REQUIRE(runStrad(solve + "--repeat 3 --report '" + thrice.string() + "'", dir).exitCode == 0);
+  const json a = strad::JsonDocument(once, strad::kReportFormat).json();
+  const json b = strad::JsonDocument(thrice, strad::kReportFormat).json();
+  CHECK_FALSE(a["timing"].contains("repeat_total_s"));
+  std::vector<double> totals = b["timing"]["repeat_total_s"].get<std::vector<double>>();
+  REQUIRE(totals.size() == 3);
+  std::sort(totals.begin(), totals.end());
+  CHECK(b["timing"]["total_s"].get<double>() == totals[1]);
+  CHECK(a["objects"] == b["objects"]);
+  CHECK(a["counts"] == b["counts"]);
+  // compare reads it back; a count outside 1 to 100 is refused.
+  CHECK(runStrad("compare '" + once.string() + "' '" + thrice.string() + "' --machine-independent",
+                 dir)
+            .exitCode == 0);
+  for (const char* bad : {"0", "101", "x"})
+    requireOneErrorLine(runStrad(solve + "--repeat " + bad, dir), 2);
+}
+
 TEST_CASE("strad solve --mode static writes a complete report that compares equal to itself",
           "[cli]") {
   REQUIRE(fs::exists(kParallelSquares));

@@ -303,6 +303,9 @@ class PaperFromFixtures(Rendered):
         self.assertNotIn("[LIGHT](movies/", paper)  # none for LIGHT
         self.assertNotIn("movies/", self.paper)     # none without movies
 
+    def test_says_how_the_runs_were_timed(self):
+        self.assertIn("each solve timed once", section(self.paper, 1))
+
     def test_names_the_profile_and_the_time_at_the_top(self):
         top = self.paper.split("\n## ")[0]
         self.assertIn("with its `default` profile of sweeps", top)

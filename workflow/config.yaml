@@ -47,6 +47,7 @@ sweeps:
     # would take 6 of the 15 minutes (ACTOR 148 s, LIGHT 196 s on one thread).
     default:
       error_levels: [0.15]
+      repeats: 1        # each solve timed once (a run of the full grid's repeats would not fit)
       modes:
         static:
           eps: [0.002, 0.001]
@@ -61,6 +62,7 @@ sweeps:
     # ACTOR's and LIGHT's fronts span about 8 to 21 % here.
     full:
       error_levels: [0.12, 0.15]
+      repeats: 3        # each solve's time the median of 3 runs (strad solve --repeat)
       modes:
         static:
           eps: [0.002, 0.001, 0.0005]

@@ -116,6 +116,9 @@ struct Solution {
   // show a smaller change (HierarchicalSolver::precisionLimited); not converged then.
   bool precisionLimited = false;
   std::vector<ObjectRadiosity> objects;
+  // Every run's total_s when the solve was repeated (`solve --repeat`), timing being the median
+  // run's; empty for a single run.
+  std::vector<double> repeatTotals_s;
 
   // Appends a frame: every object's mean radiosity at it, in the objects' order.
   void addFrame(const std::vector<Rgb>& radiosity);

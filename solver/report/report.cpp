@@ -42,7 +42,7 @@ nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
                       {"mode", modeName(solution.mode)},
                       {"frames", solution.frames},
                       {"settings", solution.settings},
-                      {"timing", solution.timing},
+                      {"timing", timingToJson(solution)},
                       {"memory", memoryToJson(solution)},
                       {"counts", solution.counts},
                       {"converged", solution.converged},
@@ -62,7 +62,7 @@ Solution readSolution(const JsonCursor& c) {
   solution.settings = readSettings(c["settings"]);
   if (const auto defaults = c.find("default_settings"))
     solution.settings.given = givenSettingKeys(*defaults);
-  solution.timing = readTiming(c["timing"]);
+  readTiming(c["timing"], solution);
   readMemory(c["memory"], solution);
   solution.counts = readCounts(c["counts"]);
   solution.converged = c["converged"].boolean();

@@ -130,6 +130,12 @@ nlohmann::json memoryToJson(const Solution& solution) {
           {"sample_memo_bytes", solution.sampleMemoBytes}};
 }
 
+nlohmann::json timingToJson(const Solution& solution) {
+  nlohmann::json j = solution.timing;
+  if (!solution.repeatTotals_s.empty()) j["repeat_total_s"] = solution.repeatTotals_s;
+  return j;
+}
+
 SolverSettings readSettings(const JsonCursor& c) {
   SolverSettings settings;
   forEachField(Reader{c}, settings);
@@ -228,6 +234,14 @@ void readMemory(const JsonCursor& c, Solution& solution) {
   solution.hierarchyBytes = c["hierarchy_bytes"].count();
   // Reports before the memo have none.
   if (const auto memo = c.find("sample_memo_bytes")) solution.sampleMemoBytes = memo->count();
+}
+
+void readTiming(const JsonCursor& c, Solution& solution) {
+  solution.timing = readTiming(c);
+  // Only a repeated solve has it.
+  if (const auto repeats = c.find("repeat_total_s"))
+    for (const JsonCursor& total : repeats->elements())
+      solution.repeatTotals_s.push_back(total.nonNegativeNumber());
 }
 
 std::vector<NamedValue> namedValues(const PhaseTimes& timing) {

@@ -23,6 +23,8 @@ void to_json(nlohmann::json& j, const ObjectRadiosity& object);
 void to_json(nlohmann::json& j, const RadiosityDifference& difference);
 // A solution's "memory": peak_rss_bytes, peak_rss_source, hierarchy_bytes.
 nlohmann::json memoryToJson(const Solution& solution);
+// A solution's "timing": its phase times and, for a repeated solve, repeat_total_s.
+nlohmann::json timingToJson(const Solution& solution);
 
 // Readers: every key required, of the right type and range (times and counts >= 0, settings as
 // the command line accepts them, a known oracle, areas > 0, radiosity >= 0 at each of `frames`
@@ -40,6 +42,8 @@ std::vector<ObjectRadiosity> readObjects(const JsonCursor& c, int frames);
 // recomputed from it.
 RadiosityDifference readDifference(const JsonCursor& c, size_t frames);
 void readMemory(const JsonCursor& c, Solution& solution);
+// A solution's "timing" (timingToJson).
+void readTiming(const JsonCursor& c, Solution& solution);
 
 // One field of a struct, by its report key, for tools that go through them key by key.
 struct NamedValue {

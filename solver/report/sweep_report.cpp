@@ -94,7 +94,7 @@ json sweepRunToJson(const SweepRun& run) {
   const Solution& s = run.solution;
   json j = {{"mode", modeName(s.mode)},
             {"settings", s.settings},
-            {"timing", s.timing},
+            {"timing", timingToJson(s)},
             {"memory", memoryToJson(s)},
             {"counts", s.counts},
             {"error", run.accuracy.error},
@@ -117,7 +117,7 @@ SweepRun readRun(const JsonCursor& c, size_t frames) {
   run.solution.settings = readSettings(c["settings"]);
   if (const auto defaults = c.find("default_settings"))
     run.solution.settings.given = givenSettingKeys(*defaults);
-  run.solution.timing = readTiming(c["timing"]);
+  readTiming(c["timing"], run.solution);
   readMemory(c["memory"], run.solution);
   run.solution.counts = readCounts(c["counts"]);
   run.accuracy.error = readDifference(c["error"], frames);

@@ -37,7 +37,16 @@ REFERENCE_NOTE = (
     "error is that of the smooth reconstruction, what `render --smooth` shows.\n\n")
 
 JOBS_NOTE = ("In the workflow each solve is a job of its own, a process with one thread "
-             "(`sweeps.threads` in workflow/config.yaml), two at a time on 2 cores.\n")
+             "(`sweeps.threads` in workflow/config.yaml), two at a time on 2 cores; %s.\n")
+
+
+def timing_note(sweeps):
+    """How the runs were timed: once each, or the median of the runs of `strad solve --repeat`."""
+    repeats = {len(r["timing"].get("repeat_total_s", [0])) for _, s in sweeps for r in s["runs"]}
+    if repeats == {1}:
+        return "each solve timed once (a profile's `repeats`)"
+    return ("each solve's time the median of %s runs (a profile's `repeats`, `strad solve "
+            "--repeat`)" % " or ".join(str(n) for n in sorted(repeats)))
 
 
 def section_trade(sweeps, figures, reports):
@@ -57,7 +66,7 @@ def section_trade(sweeps, figures, reports):
     out.append(movie_links(reports, [scene for scene, _ in sweeps]))
     out.append("### Every run\n\n")
     out.append(runs_table(sweeps))
-    out.append(JOBS_NOTE)
+    out.append(JOBS_NOTE % timing_note(sweeps))
     return out
 
 
