@@ -18,7 +18,10 @@ Progress progressOfWindow(const Progress& progress, FrameWindow window, int fram
 void addWindow(Solution& solution, const HierarchicalSolver& solver, FrameWindow window) {
   solution.timing += solver.timing();
   solution.counts += solver.counts();
-  solution.hierarchyBytes = std::max(solution.hierarchyBytes, solver.peakBytes());
+  if (solver.peakBytes() > solution.hierarchyBytes) {
+    solution.hierarchyBytes = solver.peakBytes();
+    solution.hierarchyByKind = solver.peakBytesByKind();
+  }
   solution.sampleMemoBytes = std::max(solution.sampleMemoBytes, solver.peakSampleMemoBytes());
   solution.converged = solution.converged && solver.converged();
   solution.precisionLimited = solution.precisionLimited || solver.precisionLimited();

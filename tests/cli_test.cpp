@@ -388,6 +388,13 @@ TEST_CASE("strad compare: within limits, slower, bigger, and not comparable", "[
   SECTION("more hierarchy memory") {
     report["memory"]["hierarchy_bytes"] = 5000;
     writeJson(other, report);
+    // Its kinds no longer add up to it: refused, naming them.
+    const Run inconsistent = runStrad("compare " + pair, dir);
+    requireOneErrorLine(inconsistent, 2);
+    CHECK(inconsistent.err.find("/memory/hierarchy_bytes_by_kind: adds up to 4096") !=
+          std::string::npos);
+    report["memory"]["hierarchy_bytes_by_kind"]["links"] = 5000 - 3072;
+    writeJson(other, report);
     CHECK(runStrad("compare " + pair, dir).exitCode == 1);
     CHECK(runStrad("compare " + pair + " --max-memory-growth 1.3", dir).exitCode == 0);
   }

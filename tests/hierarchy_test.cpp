@@ -2,8 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "baseline/frame_by_frame.h"
+#include "baseline/space_time.h"
 #include "solver/hr/link.h"
 #include "solver/scene/scene_builder.h"
+#include "tests/support.h"
 
 using namespace strad;
 
@@ -54,4 +57,32 @@ TEST_CASE("elements and links stay compact", "[hierarchy]") {
   // and children, its life span and two colours; a link two indices and two numbers.
   CHECK(sizeof(Element) <= 40);
   CHECK(sizeof(Link) == 16);
+}
+
+TEST_CASE("hierarchy bytes by kind: what each mode, basis and clustering holds", "[hierarchy]") {
+  const Scene scene = test::analyticScene("blocker-crossing");
+  const auto solve = [&](Mode mode, TimeBasis basis, Clustering clustering) {
+    SolverSettings settings;
+    settings.eps = 0.01;
+    settings.timeBasis = basis;
+    settings.clustering = clustering;
+    const SolveSetup setup(scene, settings);
+    return mode == Mode::SpaceTime ? solveSpaceTime(setup) : solveFrameByFrame(setup);
+  };
+  for (Mode mode : {Mode::FrameByFrame, Mode::SpaceTime})
+    for (TimeBasis basis : {TimeBasis::Constant, TimeBasis::Linear})
+      for (Clustering clustering : {Clustering::Off, Clustering::Oriented}) {
+        INFO(modeName(mode) << ", " << timeBasisName(basis) << ", " << clusteringName(clustering));
+        const Solution s = solve(mode, basis, clustering);
+        const HierarchyBytes& b = s.hierarchyByKind;
+        CHECK(b.total() == s.hierarchyBytes);
+        CHECK(b.elements > 0);
+        CHECK(b.links > 0);
+        CHECK(b.gatherSums > 0);
+        // Slopes only where an element can span several frames, one per element and link.
+        const bool slopes = mode == Mode::SpaceTime && basis == TimeBasis::Linear;
+        CHECK(b.elementSlopes == (slopes ? b.elements / sizeof(Element) * sizeof(Rgb) : 0));
+        CHECK(b.linkSlopes == (slopes ? b.links / sizeof(Link) * sizeof(float) : 0));
+        CHECK((b.clusterTree > 0) == (clustering == Clustering::Oriented));
+      }
 }

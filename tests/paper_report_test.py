@@ -303,6 +303,31 @@ class PaperFromFixtures(Rendered):
         self.assertNotIn("[LIGHT](movies/", paper)  # none for LIGHT
         self.assertNotIn("movies/", self.paper)     # none without movies
 
+    def test_memory_by_kind_for_both_modes(self):
+        work = tempfile.mkdtemp(prefix="paper_report_test.kinds.")
+        try:
+            shutil.copytree(self.reports, os.path.join(work, "reports"))
+            for scene in ("actor", "light"):
+                path = os.path.join(work, "reports", "%s-bench.json" % scene)
+                with open(path) as f:
+                    bench = json.load(f)
+                for i, mode in enumerate(("static", "spacetime")):
+                    bench[mode]["memory"]["hierarchy_bytes_by_kind"] = {
+                        "elements": (i + 1) * MB, "links": 3 * MB, "element_slopes": 0}
+                with open(path, "w") as f:
+                    json.dump(bench, f)
+            run(work, "--reports", "reports")
+            with open(os.path.join(work, "reports", "paper.md")) as f:
+                results = section(f.read(), 3)
+        finally:
+            shutil.rmtree(work)
+        self.assertIn(row("kind", "ACTOR f-b-f", "ACTOR s-t", "LIGHT f-b-f", "LIGHT s-t"), results)
+        self.assertIn(row("elements", "1.0 MB", "2.0 MB", "1.0 MB", "2.0 MB"), results)
+        self.assertIn(row("links", "3.0 MB", "3.0 MB", "3.0 MB", "3.0 MB"), results)
+        self.assertNotIn("| element slopes |", results)  # zero everywhere
+        self.assertIn("| frame sample memo |", results)
+        self.assertNotIn("hierarchy_bytes_by_kind", section(self.paper, 3))  # none in fixtures
+
     def test_says_how_the_runs_were_timed(self):
         self.assertIn("each solve timed once", section(self.paper, 1))
 

@@ -20,6 +20,8 @@ inline Solution sampleSolution() {
   s.counts.links = 420;
   s.counts.timeSplits = 3;
   s.hierarchyBytes = 4096;
+  s.hierarchyByKind.elements = 3072;
+  s.hierarchyByKind.links = 1024;
   s.peakRssBytes = 1 << 24;
   s.peakRssSource = "VmHWM";
   s.objects = {{"floor", 2.0, {Rgb(0.1f, 0.2f, 0.3f), Rgb(0.4f, 0.5f, 0.6f)}},

@@ -21,11 +21,17 @@ double HierarchicalSolver::largestRadiosity() const {
 }
 
 void HierarchicalSolver::noteBytes(uint64_t scratch) {
-  peakBytes_ = std::max(peakBytes_, bytes() + scratch);
+  HierarchyBytes now = bytesByKind();
+  now.solveScratch = scratch;
+  if (now.total() > peakBytes_.total()) peakBytes_ = now;
 }
 
-uint64_t HierarchicalSolver::bytes() const {
-  return state_.bytes() + refiner_.bytes() + linearSolve_.bytes();
+HierarchyBytes HierarchicalSolver::bytesByKind() const {
+  HierarchyBytes bytes;
+  state_.addBytes(bytes);
+  bytes.refinement = refiner_.bytes();
+  bytes.gatherSums = linearSolve_.bytes();
+  return bytes;
 }
 
 void HierarchicalSolver::noteChange(double change) {

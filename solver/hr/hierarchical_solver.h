@@ -45,9 +45,12 @@ class HierarchicalSolver {
   bool precisionLimited() const { return precisionLimited_; }
   // The last step's largest change, relative to the largest radiosity.
   double lastChange() const { return lastChange_; }
-  // Accounted bytes of the elements and links held now.
-  uint64_t bytes() const;
-  uint64_t peakBytes() const { return peakBytes_; }
+  // Accounted bytes of the elements and links held now, by kind and in all.
+  HierarchyBytes bytesByKind() const;
+  uint64_t bytes() const { return bytesByKind().total(); }
+  // The peak of bytes() (with GMRES's scratch while it ran), and its kinds then.
+  uint64_t peakBytes() const { return peakBytes_.total(); }
+  const HierarchyBytes& peakBytesByKind() const { return peakBytes_; }
   // The peak bytes of the frame sample memo, which bytes() does not count.
   uint64_t peakSampleMemoBytes() const { return refiner_.peakSampleMemoBytes(); }
 
@@ -76,7 +79,7 @@ class HierarchicalSolver {
   Refiner refiner_;
   LinearSolve linearSolve_;
   uint64_t passes_ = 0;
-  uint64_t peakBytes_ = 0;
+  HierarchyBytes peakBytes_;
   bool converged_ = false, precisionLimited_ = false;
   double lastChange_ = 0;
   Progress progress_;

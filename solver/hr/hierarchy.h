@@ -10,6 +10,7 @@
 #include "solver/hr/cluster_tree.h"
 #include "solver/hr/clustering.h"
 #include "solver/hr/element.h"
+#include "solver/hr/hierarchy_bytes.h"
 #include "solver/hr/radiosity_line.h"
 #include "solver/scene/placement.h"
 
@@ -100,11 +101,18 @@ class Hierarchy {
   // The first of the four overlays of a time-split element (element.h), made on first use.
   uint32_t overlaysOf(uint32_t e);
 
-  // Accounted bytes: the elements, the overlays' index and the cluster tree (the pool's spare
-  // capacity shows in the peak RSS only).
+  // Adds the accounted bytes (the pool's spare capacity shows in the peak RSS only): the
+  // elements, their slopes, the overlays' index and the cluster tree.
+  void addBytes(HierarchyBytes& bytes) const {
+    bytes.elements += elements_.size() * sizeof(Element);
+    bytes.elementSlopes += slopes_.size() * sizeof(Rgb);
+    bytes.overlays += overlays_.size() * 2 * sizeof(uint32_t);
+    bytes.clusterTree += clusters_.bytes();
+  }
   uint64_t bytes() const {
-    return elements_.size() * sizeof(Element) + slopes_.size() * sizeof(Rgb) +
-           overlays_.size() * 2 * sizeof(uint32_t) + clusters_.bytes();
+    HierarchyBytes b;
+    addBytes(b);
+    return b.total();
   }
 
  private:

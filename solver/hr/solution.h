@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/hr/hierarchy_bytes.h"
 #include "solver/hr/settings.h"
 #include "solver/util/geometry.h"
 
@@ -101,8 +102,10 @@ struct Solution {
   SolverSettings settings;
   PhaseTimes timing;
   Counts counts;  // summed over frames in static mode
-  // Accounted bytes of elements and links (the peak over frames in static mode).
+  // Accounted bytes of elements and links (the peak over frames in static mode), and by kind at
+  // that peak (their total).
   uint64_t hierarchyBytes = 0;
+  HierarchyBytes hierarchyByKind;
   // The peak bytes of the per-frame estimates kept between refinement rounds
   // (hr/frame_sample_memo.h): time saved for memory, beside the hierarchy's. 0 frame by frame.
   uint64_t sampleMemoBytes = 0;

@@ -56,10 +56,13 @@ void SolveState::removeLinks(std::vector<uint32_t>& slots) {
   }
 }
 
-uint64_t SolveState::bytes() const {
-  return hierarchy.bytes() + links.size() * sizeof(Link) + formFactorSlopes.size() * sizeof(float) +
-         radiositySpread.size() * sizeof(float) + overlayCover.bytes() +
-         clusterReflectance.size() * sizeof(double) + clusterMaySend.size();
+void SolveState::addBytes(HierarchyBytes& bytes) const {
+  hierarchy.addBytes(bytes);
+  bytes.links += links.size() * sizeof(Link);
+  bytes.linkSlopes += formFactorSlopes.size() * sizeof(float);
+  bytes.radiositySpreads += radiositySpread.size() * sizeof(float);
+  bytes.overlays += overlayCover.bytes();
+  bytes.clusterState += clusterReflectance.size() * sizeof(double) + clusterMaySend.size();
 }
 
 }  // namespace strad

@@ -36,8 +36,13 @@ struct SolveState {
   uint64_t bytesPerLink() const {
     return sizeof(Link) + (hierarchy.hasSlopes() ? sizeof(float) : 0);
   }
-  // Accounted bytes of the elements, links, spreads and overlay cover held now.
-  uint64_t bytes() const;
+  // Adds the accounted bytes of the elements, links, spreads and overlay cover held now.
+  void addBytes(HierarchyBytes& bytes) const;
+  uint64_t bytes() const {
+    HierarchyBytes b;
+    addBytes(b);
+    return b.total();
+  }
   // The largest reflectance component of an element's face, or of a cluster's faces.
   double largestReflectance(uint32_t e) const {
     return hierarchy.isCluster(e) ? clusterReflectance[e - hierarchy.rootCount()]

@@ -124,9 +124,13 @@ void to_json(nlohmann::json& j, const RadiosityDifference& d) {
 }
 
 nlohmann::json memoryToJson(const Solution& solution) {
+  nlohmann::json byKind = nlohmann::json::object();
+  forEachField([&byKind](const char* key, uint64_t bytes) { byKind[key] = bytes; },
+               solution.hierarchyByKind);
   return {{"peak_rss_bytes", solution.peakRssBytes},
           {"peak_rss_source", solution.peakRssSource},
           {"hierarchy_bytes", solution.hierarchyBytes},
+          {"hierarchy_bytes_by_kind", byKind},
           {"sample_memo_bytes", solution.sampleMemoBytes}};
 }
 
@@ -234,6 +238,14 @@ void readMemory(const JsonCursor& c, Solution& solution) {
   solution.hierarchyBytes = c["hierarchy_bytes"].count();
   // Reports before the memo have none.
   if (const auto memo = c.find("sample_memo_bytes")) solution.sampleMemoBytes = memo->count();
+  // Nor of the kinds, before they were recorded; when given, they add up to hierarchy_bytes.
+  if (const auto kinds = c.find("hierarchy_bytes_by_kind")) {
+    forEachField([&](const char* key, uint64_t& bytes) { bytes = (*kinds)[key].count(); },
+                 solution.hierarchyByKind);
+    if (solution.hierarchyByKind.total() != solution.hierarchyBytes)
+      kinds->fail("adds up to " + std::to_string(solution.hierarchyByKind.total()) +
+                  ", not hierarchy_bytes (" + std::to_string(solution.hierarchyBytes) + ")");
+  }
 }
 
 void readTiming(const JsonCursor& c, Solution& solution) {

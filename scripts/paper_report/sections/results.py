@@ -41,7 +41,7 @@ def section_results(benches):
             paper_table(benches),
             settings_note(benches) + TIME_AND_MEMORY_NOTE % (machine["cpu_model"],
                                                              machine["cores"]),
-            HIERARCHY_INTRODUCTION, hierarchy_table(benches),
+            HIERARCHY_INTRODUCTION, hierarchy_table(benches), memory_by_kind(benches),
             "\n### Counts (frame by frame: summed over the 75 frames)\n\n", counts_table(benches),
             "\n### Where the time goes (s)\n\n", timing_table(benches), TIMING_NOTE]
 
@@ -100,6 +100,27 @@ def hierarchy_table(benches):
                      mean_max(reflector) if reflector else "n/a", mean_max(c["object_error"])])
     return table(["scene", "hierarchy ratio", "f-b-f / s-t hierarchy",
                   "difference, non-emitting faces", "object mean radiosity difference"], rows)
+
+
+BY_KIND_NOTE = (
+    "\nThe solver's bytes by kind, when they peaked (`memory.hierarchy_bytes_by_kind`; frame by "
+    "frame: at its costliest frame), and the frame estimates space-time keeps between "
+    "refinement rounds beside them (`memory.sample_memo_bytes`). Solve scratch is GMRES's "
+    "vectors while it runs.\n\n")
+
+
+def memory_by_kind(benches):
+    """The table of memory by kind, both modes of each bench; nothing for benches before it."""
+    kinds = [r[mode]["memory"].get("hierarchy_bytes_by_kind") for _, r in benches for mode in MODES]
+    if not all(kinds):
+        return ""
+    columns = ["%s %s" % (scene.upper(), "f-b-f" if mode == "static" else "s-t")
+               for scene, _ in benches for mode in MODES]
+    rows = [[key.replace("_", " ")] + [megabytes(k[key]) for k in kinds]
+            for key in sorted(kinds[0]) if any(k[key] for k in kinds)]
+    rows.append(["frame sample memo"] + [megabytes(r[mode]["memory"].get("sample_memo_bytes", 0))
+                                         for _, r in benches for mode in MODES])
+    return BY_KIND_NOTE + table(["kind"] + columns, rows)
 
 
 def counts_table(benches):
