@@ -26,7 +26,7 @@ reference_by_scene:
 # grid, one solve a job (strad solve --reference), assembled by strad sweep --collect.
 # `profile` picks the grid: `default`, sized for the main job's 15 minutes on 2 cores, or
 # `full` (snakemake --config profile=full), every oracle and both time bases over three eps,
-# about 35 minutes on 2 cores or a cluster's (workflow/profiles/slurm).
+# each solve the median of 3 runs: some 80 minutes on 2 cores, or a cluster's (workflow/profiles/slurm).
 profile: default
 sweeps:
   scenes:
