@@ -7,8 +7,7 @@ from ..text import count, megabytes, seconds, table
 NOTE = (
     "\nACTOR-150 (`scenes/actor-150.json`) has the same paths over twice the time, at the "
     "same frame rate. Both are solved in space-time only, each by `strad solve --mode "
-    "spacetime` in a process of its own so that the peak memory is the solve's alone (in "
-    "the bench, the space-time peak sits on top of the frame-by-frame solve's heap), %d "
+    "spacetime` in a process of its own so that the peak memory is the solve's alone, %d "
     "times, the fastest kept: on this shared machine one solve's time varies by tens of "
     "percent, whereas the rays and form factors (the work) do not vary. The "
     "frame-by-frame cost of 150 frames is twice that of 75 by construction, and solving it "

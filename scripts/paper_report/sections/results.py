@@ -4,9 +4,9 @@ from ..paper import PAPER
 from ..text import count, mean_max, megabytes, seconds, table
 
 TIME_AND_MEMORY_NOTE = (
-    "Time is the whole solve of the 75 frames, in one process for both modes (`strad bench`, "
-    "frame by frame first); memory is the peak resident set size (VmHWM) when each mode "
-    "ends: the frame-by-frame solution holds one frame at a time, as the paper's does. "
+    "Time is the whole solve of the 75 frames (`strad bench`, each mode in a process of its "
+    "own, both forked before either solves); memory is each process's peak resident set size "
+    "(VmHWM): the frame-by-frame solution holds one frame at a time, as the paper's does. "
     "The difference per frame is the relative RMS difference, area-weighted over all "
     "surfaces on a common evaluation grid, between the space-time and the frame-by-frame "
     "radiosity at that frame (`comparison.error`). The paper ran on a 195 MHz R10000; "
