@@ -53,8 +53,8 @@ TEST_CASE("child processes: errors come back by kind, a dead child is an interna
     return std::string("never");
   };
   try {
-    runInChildProcesses({[]() -> std::string { throw InputError("scene.json:/objects", "bad"); },
-                         second});
+    runInChildProcesses(
+        {[]() -> std::string { throw InputError("scene.json:/objects", "bad"); }, second});
     FAIL("no InputError");
   } catch (const InputError& e) {
     CHECK(e.where() == "scene.json:/objects");
