@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "solver/util/atomic_file.h"
+#include "solver/util/child_process.h"
 #include "solver/util/error.h"
+#include "solver/util/fd_io.h"
 
 extern char** environ;
 
@@ -123,35 +125,24 @@ int FfmpegVideo::stop() {
   if (pipe_ >= 0) close(pipe_);
   pipe_ = -1;
   if (child_ <= 0) return -1;
-  int status = 0;
-  while (waitpid(child_, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = waitForChild(child_);
   child_ = -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-void FfmpegVideo::fail(const std::string& what) {
-  const int status = stop();
+void FfmpegVideo::fail(const std::string& what, int status) const {
   throw InputError("ffmpeg", what + ": " + lastLine(log_, status));
 }
 
 void FfmpegVideo::addFrame(const Image8& frame) {
   if (frame.width != width_ || frame.height != height_)
     throw std::invalid_argument("ffmpeg video: a frame of another size");
-  const char* bytes = reinterpret_cast<const char*>(frame.rgb.data());
-  for (size_t left = frame.rgb.size(); left > 0;) {
-    const ssize_t written = write(pipe_, bytes, left);
-    if (written < 0 && errno == EINTR) continue;
-    if (written <= 0) fail("it stopped reading the frames");
-    bytes += written;
-    left -= size_t(written);
-  }
+  const std::string_view bytes(reinterpret_cast<const char*>(frame.rgb.data()), frame.rgb.size());
+  if (writeAll(pipe_, bytes) != 0) fail("it stopped reading the frames", stop());
 }
 
 void FfmpegVideo::finish(const std::filesystem::path& destination) {
-  const int status = stop();
-  if (status != 0)
-    throw InputError("ffmpeg", "it failed to write the movie: " + lastLine(log_, status));
+  if (const int status = stop(); status != 0) fail("it failed to write the movie", status);
   std::stringstream bytes;
   bytes << std::ifstream(movie_, std::ios::binary).rdbuf();
   // Its own temporary file and signal handlers go before writeFileAtomically sets up its own.

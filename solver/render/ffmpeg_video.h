@@ -36,7 +36,8 @@ class FfmpegVideo {
   void finish(const std::filesystem::path& destination);
 
  private:
-  [[noreturn]] void fail(const std::string& what);
+  // Throws InputError("ffmpeg", what and ffmpeg's last message, or what its status says).
+  [[noreturn]] void fail(const std::string& what, int status) const;
   int stop();  // closes the pipe and reaps ffmpeg: its exit status, or -1
 
   int width_, height_;

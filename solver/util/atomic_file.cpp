@@ -13,6 +13,7 @@
 #include <string>
 
 #include "solver/util/error.h"
+#include "solver/util/fd_io.h"
 #include "solver/util/remove_on_signal.h"
 
 namespace strad {
@@ -37,22 +38,6 @@ bool outOfRoom(int error) {
     throw ResourceError(shownName + ": cannot write: " + reason +
                         (error == EFBIG ? " (the file size limit, ulimit -f)" : ""));
   throw InputError(shownName, "cannot write: " + reason);
-}
-
-// Writes all of `bytes`; returns 0, or the errno of the write that failed.
-int writeAll(int fd, std::string_view bytes) {
-  const char* data = bytes.data();
-  size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t written = ::write(fd, data, left);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    data += written;
-    left -= static_cast<size_t>(written);
-  }
-  return 0;
 }
 
 std::filesystem::path directoryOf(const std::filesystem::path& file) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "solver/util/error.h"
+#include "solver/util/fd_io.h"
 
 namespace strad {
 
@@ -15,27 +16,6 @@ namespace {
 
 // The first byte a child writes says how it ended.
 constexpr char kDone = 'd', kInput = 'i', kResource = 'r', kFailed = 'f';
-
-bool writeAll(int fd, const std::string& bytes) {
-  for (size_t done = 0; done < bytes.size();) {
-    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += size_t(n);
-  }
-  return true;
-}
-
-std::string readAll(int fd) {
-  std::string bytes;
-  char buffer[1 << 16];
-  while (true) {
-    const ssize_t n = read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return bytes;
-    bytes.append(buffer, size_t(n));
-  }
-}
 
 // A child's whole message: its outcome, then the result or the error (an InputError's place,
 // a zero byte, its text).
@@ -57,13 +37,6 @@ struct Child {
   int start = -1, result = -1;
 };
 
-int reap(pid_t pid) {
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return status;
-}
-
 // Runs in the child: waits for its start (none when the parent gave up: it ends), works,
 // answers and ends without the parent's exit handlers and static destructors.
 [[noreturn]] void runChild(int start, int result, const std::function<std::string()>& work) {
@@ -72,7 +45,7 @@ int reap(pid_t pid) {
   while ((n = read(start, &go, 1)) < 0 && errno == EINTR) {
   }
   if (n != 1) _exit(1);
-  _exit(writeAll(result, childMessage(work)) ? 0 : 1);
+  _exit(writeAll(result, childMessage(work)) == 0 ? 0 : 1);
 }
 
 // The bytes of a child that answered, or the error it answered with, thrown.
@@ -98,6 +71,13 @@ std::string outcome(const std::string& message, int status) {
 
 }  // namespace
 
+int waitForChild(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
 std::vector<std::string> runInChildProcesses(
     const std::vector<std::function<std::string()>>& works) {
   std::vector<Child> children;
@@ -105,7 +85,7 @@ std::vector<std::string> runInChildProcesses(
     for (size_t i = from; i < children.size(); ++i) {
       close(children[i].start);  // its read sees the end: it exits
       close(children[i].result);
-      reap(children[i].pid);
+      waitForChild(children[i].pid);
     }
   };
   for (const auto& work : works) {
@@ -134,11 +114,11 @@ std::vector<std::string> runInChildProcesses(
   std::vector<std::string> results;
   for (size_t i = 0; i < children.size(); ++i) {
     const Child& child = children[i];
-    const bool started = writeAll(child.start, "g");
+    const bool started = writeAll(child.start, "g") == 0;
     close(child.start);
-    const std::string message = started ? readAll(child.result) : std::string();
+    const std::string message = started ? readToEnd(child.result) : std::string();
     close(child.result);
-    const int status = reap(child.pid);
+    const int status = waitForChild(child.pid);
     try {
       results.push_back(outcome(message, status));
     } catch (...) {

@@ -3,6 +3,8 @@
 // frame by frame left behind.
 #pragma once
 
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,5 +19,8 @@ namespace strad {
 // started worker threads (TBB's, Embree's) before: a child of fork has only the forking thread.
 std::vector<std::string> runInChildProcesses(
     const std::vector<std::function<std::string()>>& works);
+
+// Waits for child `pid` to end, through interrupts; returns its wait status (waitpid's).
+int waitForChild(pid_t pid);
 
 }  // namespace strad
