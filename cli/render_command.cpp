@@ -123,11 +123,6 @@ class Mp4Movie : public FrameSink {
   FfmpegVideo video_;
 };
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 }  // namespace
 
 int runRenderCommand(const Arguments& arguments) {
@@ -170,7 +165,7 @@ int runRenderCommand(const Arguments& arguments) {
                         "FILE.png, an animated PNG (APNG) that browsers and Markdown viewers "
                         "play, or FILE.mp4, H.264 made by ffmpeg, which must be on PATH",
                         [&movie](const std::string& v) {
-                          if (!endsWith(v, ".png") && !endsWith(v, ".mp4"))
+                          if (!v.ends_with(".png") && !v.ends_with(".mp4"))
                             throw InputError("--movie",
                                              "expected FILE.png (an animated PNG) or "
                                              "FILE.mp4, got \"" +
@@ -234,17 +229,17 @@ int runRenderCommand(const Arguments& arguments) {
     for (int frame : frames) checkReportDestination(framePath(destination, frame));
   } else {
     checkReportDestination(movie);
-    if (endsWith(movie, ".mp4")) requireFfmpeg("--movie");
+    if (movie.ends_with(".mp4")) requireFfmpeg("--movie");
   }
 
   const Scene scene = loadScene(scenePath, settings.maxMemoryBytes);
-  if (!movie.empty()) {
+  if (movie.empty()) {
+    for (int frame : frames) checkNotAnInput(framePath(destination, frame), scene.sourceFiles);
+  } else {
     checkNotAnInput(movie, scene.sourceFiles);
     if (frames.empty())
       for (int k = 0; k < scene.animation.frames; ++k) frames.push_back(k);
   }
-  for (int frame : frames)
-    if (movie.empty()) checkNotAnInput(framePath(destination, frame), scene.sourceFiles);
   if (!scene.camera) throw InputError(scenePath, "the scene has no camera to render from");
   try {
     PinholeCamera(*scene.camera, render.width, render.height);
@@ -261,7 +256,7 @@ int runRenderCommand(const Arguments& arguments) {
                            ")");
 
   const int imageWidth = sideBySide ? sideBySideWidth(render.width) : render.width;
-  const bool animatedPng = endsWith(movie, ".png");
+  const bool animatedPng = movie.ends_with(".png");
   enforceMemoryCap(
       settings.maxMemoryBytes,
       estimatedFrameBytes(render.width, render.height, sideBySide) +

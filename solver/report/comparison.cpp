@@ -55,6 +55,16 @@ void addRow(Comparison& comparison, std::string metric, std::optional<double> ba
   comparison.rows.push_back({std::move(metric), base, current, "", false});
 }
 
+// A figure that depends on the machine (a time, a peak RSS): checked as addCheckedRow does,
+// unless the comparison is machine-independent, which only shows it.
+void addMachineRow(Comparison& comparison, std::string metric, double base, double current,
+                   double limit, double floor, const ComparisonLimits& limits) {
+  if (limits.machineIndependent)
+    addRow(comparison, std::move(metric), base, current);
+  else
+    addCheckedRow(comparison, std::move(metric), base, current, limit, floor);
+}
+
 }  // namespace
 
 void addCountRows(Comparison& comparison, const std::string& prefix, const Counts& base,
@@ -84,22 +94,15 @@ void compareSolutions(const JsonCursor& baseAt, const JsonCursor& currentAt,
     comparison.notes.push_back(prefix + "mode: BASE " + modeName(base.mode) + ", NEW " +
                                modeName(current.mode));
 
-  if (limits.machineIndependent)
-    addRow(comparison, prefix + "timing.total_s", base.timing.total_s, current.timing.total_s);
-  else
-    addCheckedRow(comparison, prefix + "timing.total_s", base.timing.total_s,
-                  current.timing.total_s, limits.maxSlowdown, ComparisonLimits::kTimeFloor_s);
+  addMachineRow(comparison, prefix + "timing.total_s", base.timing.total_s, current.timing.total_s,
+                limits.maxSlowdown, ComparisonLimits::kTimeFloor_s, limits);
   const auto basePhases = namedValues(base.timing), newPhases = namedValues(current.timing);
   for (size_t i = 1; i < basePhases.size(); ++i)  // after total_s
     addRow(comparison, prefix + "timing." + basePhases[i].key, basePhases[i].value,
            newPhases[i].value);
-  if (limits.machineIndependent)
-    addRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
-           double(current.peakRssBytes));
-  else
-    addCheckedRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
-                  double(current.peakRssBytes), limits.maxMemoryGrowth,
-                  ComparisonLimits::kRssFloorBytes);
+  addMachineRow(comparison, prefix + "memory.peak_rss_bytes", double(base.peakRssBytes),
+                double(current.peakRssBytes), limits.maxMemoryGrowth,
+                ComparisonLimits::kRssFloorBytes, limits);
   addCheckedRow(comparison, prefix + "memory.hierarchy_bytes", double(base.hierarchyBytes),
                 double(current.hierarchyBytes), limits.maxMemoryGrowth, 0);
   addCountRows(comparison, prefix, base.counts, current.counts, limits);
