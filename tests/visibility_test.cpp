@@ -319,19 +319,26 @@ TEST_CASE("A static scene answers at every frame", "[visibility]") {
   }
 }
 
-TEST_CASE("Motion blur holds at most Embree's 129 frames and the default falls back",
+TEST_CASE("Motion blur beyond Embree's 129 frames runs as several BVHs, exact at every frame",
           "[visibility]") {
-  SceneBuilder b("test", 199, 1.99);  // frame k at k / 100 s; the square's centre never at +-0.5
-  const uint32_t m = b.material("grey", 0.5);
-  b.object("square", motion(0.0, pose(Vec3(-2.0, 0.0, 0.0)), 1.99, pose(Vec3(2.0, 0.0, 0.0))))
-      .square(m, Vec3(0.0, 0.0, 1.0), 2, 1.0);
-  const Scene scene = b.build();
-  const Placement placement(scene);
-  CHECK_THROWS_AS(Visibility(placement, VisibilityLayout::MotionBlur), std::invalid_argument);
-  const Visibility visibility(placement);  // one BVH per frame
-  const Segment axis{Vec3(0.0), Vec3(0.0, 0.0, 2.0)};
-  for (int frame = 0; frame < 199; ++frame) {
-    const double centre = -2.0 + 4.0 * frame / 199.0;
-    REQUIRE(visibility.occluded(axis, frame) == (std::abs(centre) < 0.5));
+  // 199 frames: two runs (100 and 99 frames); 300 frames: three of 100. Frame k at k / 100 s;
+  // the square's centre never at +-0.5.
+  for (int frames : {199, 300}) {
+    SceneBuilder b("test", frames, frames / 100.0);
+    const uint32_t m = b.material("grey", 0.5);
+    b.object("square",
+             motion(0.0, pose(Vec3(-2.0, 0.0, 0.0)), frames / 100.0, pose(Vec3(2.0, 0.0, 0.0))))
+        .square(m, Vec3(0.0, 0.0, 1.0), 2, 1.0);
+    const Scene scene = b.build();
+    const Placement placement(scene);
+    for (const VisibilityLayout layout : kLayouts) {
+      const Visibility visibility(placement, layout);
+      const Segment axis{Vec3(0.0), Vec3(0.0, 0.0, 2.0)};
+      for (int frame = 0; frame < frames; ++frame) {
+        const double centre = -2.0 + 4.0 * frame / double(frames);
+        INFO(frames << " frames, layout " << int(layout) << ", frame " << frame);
+        REQUIRE(visibility.occluded(axis, frame) == (std::abs(centre) < 0.5));
+      }
+    }
   }
 }

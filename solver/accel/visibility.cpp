@@ -62,10 +62,10 @@ bool segmentToRay(const Segment& segment, const Vec3& centre, RayFields& ray) {
 
 struct Visibility::Impl {
   EmbreeDevice device;
-  RTCScene staticScene = nullptr;  // per frame: instanced into every frame's scene
-  std::vector<RTCScene> scenes;    // one for all frames, or one per frame
+  RTCScene staticScene = nullptr;  // where there are several scenes: instanced into each
+  std::vector<RTCScene> scenes;    // each for framesPerScene consecutive frames, the last fewer
   std::vector<float> rayTimes;     // per frame
-  int frames = 0;
+  int frames = 0, framesPerScene = 1;
 
   ~Impl() {
     if (device.failed()) return;  // see EmbreeDevice::failed
@@ -84,6 +84,9 @@ struct Visibility::Impl {
     rtcReleaseGeometry(geometry);
   }
   RTCGeometry newStaticInstance() const;
+  // With several scenes to build, the static faces' BVH to instance into each; null without.
+  RTCGeometry sharedStaticFaces(const Placement& placement,
+                                const std::vector<uint32_t>& staticFaces);
   void buildMotionBlur(const Placement& placement, const std::vector<uint32_t>& staticFaces,
                        const std::vector<uint32_t>& movingFaces);
   void buildPerFrame(const Placement& placement, const std::vector<uint32_t>& staticFaces,
@@ -94,27 +97,45 @@ struct Visibility::Impl {
       throw std::out_of_range("visibility: frame " + std::to_string(frame) + " outside [0, " +
                               std::to_string(frames) + ")");
   }
-  RTCScene sceneAt(int frame) const { return scenes.size() == 1 ? scenes[0] : scenes[frame]; }
+  RTCScene sceneAt(int frame) const { return scenes[size_t(frame / framesPerScene)]; }
 };
 
+// Runs of at most RTC_MAX_TIME_STEP_COUNT frames, each a BVH with one vertex time step per
+// frame, as equal as whole frames allow: a long animation's BVHs then cost what its moving
+// faces' steps cost, not a scene per frame (3,000 frames of ACTOR: 24 scenes, not 3,000).
 void Visibility::Impl::buildMotionBlur(const Placement& placement,
                                        const std::vector<uint32_t>& staticFaces,
                                        const std::vector<uint32_t>& movingFaces) {
-  const int steps = movingFaces.empty() ? 1 : frames;
-  if (steps > RTC_MAX_TIME_STEP_COUNT)
-    throw std::invalid_argument("visibility: a motion-blur BVH holds at most " +
-                                std::to_string(RTC_MAX_TIME_STEP_COUNT) + " frames");
-  RTCScene scene = newScene(RTC_BUILD_QUALITY_MEDIUM);
-  if (!staticFaces.empty())
-    attachAndRelease(scene, newFaceGeometry(device.get(), placement, staticFaces, {0}));
-  if (!movingFaces.empty()) {
-    std::vector<int> stepFrames(steps);
-    for (int k = 0; k < steps; ++k) stepFrames[k] = k;
-    attachAndRelease(scene, newFaceGeometry(device.get(), placement, movingFaces, stepFrames));
+  const int runs = movingFaces.empty() ? 1 : (frames - 1) / RTC_MAX_TIME_STEP_COUNT + 1;
+  framesPerScene = (frames - 1) / runs + 1;
+  RTCGeometry instance = runs > 1 ? sharedStaticFaces(placement, staticFaces) : nullptr;
+  for (int begin = 0; begin < frames; begin += framesPerScene) {
+    const int end = std::min(frames, begin + framesPerScene);
+    const int steps = movingFaces.empty() ? 1 : end - begin;
+    RTCScene scene = newScene(RTC_BUILD_QUALITY_MEDIUM);
+    if (instance)
+      rtcAttachGeometry(scene, instance);
+    else if (!staticFaces.empty())
+      attachAndRelease(scene, newFaceGeometry(device.get(), placement, staticFaces, {0}));
+    if (!movingFaces.empty()) {
+      std::vector<int> stepFrames(steps);
+      for (int k = 0; k < steps; ++k) stepFrames[k] = begin + k;
+      attachAndRelease(scene, newFaceGeometry(device.get(), placement, movingFaces, stepFrames));
+    }
+    rtcCommitScene(scene);
+    scenes.push_back(scene);
+    for (int k = begin; k < end; ++k) rayTimes.push_back(stepTime(k - begin, steps));
   }
-  rtcCommitScene(scene);
-  scenes.push_back(scene);
-  for (int k = 0; k < frames; ++k) rayTimes.push_back(stepTime(k, steps));
+  if (instance) rtcReleaseGeometry(instance);
+}
+
+RTCGeometry Visibility::Impl::sharedStaticFaces(const Placement& placement,
+                                                const std::vector<uint32_t>& staticFaces) {
+  if (staticFaces.empty()) return nullptr;
+  staticScene = newScene(RTC_BUILD_QUALITY_MEDIUM);
+  attachAndRelease(staticScene, newFaceGeometry(device.get(), placement, staticFaces, {0}));
+  rtcCommitScene(staticScene);
+  return newStaticInstance();
 }
 
 RTCGeometry Visibility::Impl::newStaticInstance() const {
@@ -133,6 +154,7 @@ void Visibility::Impl::buildPerFrame(const Placement& placement,
                                      const std::vector<uint32_t>& staticFaces,
                                      const std::vector<uint32_t>& movingFaces) {
   rayTimes.assign(frames, 0.0f);
+  framesPerScene = movingFaces.empty() ? frames : 1;
   if (movingFaces.empty()) {
     RTCScene scene = newScene(RTC_BUILD_QUALITY_MEDIUM);
     if (!staticFaces.empty())
@@ -141,13 +163,7 @@ void Visibility::Impl::buildPerFrame(const Placement& placement,
     scenes.push_back(scene);
     return;
   }
-  RTCGeometry instance = nullptr;
-  if (!staticFaces.empty()) {
-    staticScene = newScene(RTC_BUILD_QUALITY_MEDIUM);
-    attachAndRelease(staticScene, newFaceGeometry(device.get(), placement, staticFaces, {0}));
-    rtcCommitScene(staticScene);
-    instance = newStaticInstance();
-  }
+  RTCGeometry instance = sharedStaticFaces(placement, staticFaces);
   for (int k = 0; k < frames; ++k) {
     RTCScene scene = newScene(RTC_BUILD_QUALITY_MEDIUM);
     if (instance) rtcAttachGeometry(scene, instance);
@@ -159,9 +175,7 @@ void Visibility::Impl::buildPerFrame(const Placement& placement,
 }
 
 Visibility::Visibility(const Placement& placement)
-    : Visibility(placement, placement.frames() <= RTC_MAX_TIME_STEP_COUNT
-                                ? VisibilityLayout::MotionBlur
-                                : VisibilityLayout::PerFrame) {}
+    : Visibility(placement, VisibilityLayout::MotionBlur) {}
 
 Visibility::Visibility(const Placement& placement, VisibilityLayout layout)
     : placement_(&placement), impl_(std::make_unique<Impl>()) {
@@ -183,7 +197,7 @@ uint64_t Visibility::estimatedBytes(const Scene& scene) {
   for (const Object& object : scene.objects)
     if (!object.motion.isStatic()) movingFaces += object.faceCount;
   const uint64_t frames = uint64_t(scene.animation.frames);
-  const uint64_t scenes = frames <= RTC_MAX_TIME_STEP_COUNT ? 1 : frames;
+  const uint64_t scenes = movingFaces == 0 ? 1 : (frames - 1) / RTC_MAX_TIME_STEP_COUNT + 1;
   return scenes * kBytesPerFrameScene +
          (uint64_t(scene.faces.size()) + movingFaces * frames) * kBytesPerFaceStep;
 }

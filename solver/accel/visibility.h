@@ -17,8 +17,9 @@ struct Segment {
 // How the moving faces' positions at the frames are given to Embree (docs/visibility.md
 // compares them).
 enum class VisibilityLayout {
-  // One BVH over all frames: each moving face has one vertex time step per frame and a query at
-  // frame k traces at the time of step k, where it is exact. At most 129 frames (Embree's limit).
+  // One BVH per run of at most 129 consecutive frames (Embree's limit on time steps), a single
+  // one for up to 129: each moving face has one vertex time step per frame and a query at frame
+  // k traces at the time of its step, where it is exact.
   MotionBlur,
   // One BVH per frame over the moving faces, with the static faces' BVH instanced into each.
   PerFrame,
@@ -27,11 +28,11 @@ enum class VisibilityLayout {
 class Visibility {
  public:
   // Builds acceleration structures answering queries at every frame of `placement`: motion blur
-  // when Embree can hold the frames (faster on the ACTOR scene), else one BVH per frame.
+  // (faster on the ACTOR scene than a BVH per frame, and smaller).
   explicit Visibility(const Placement& placement);
   Visibility(const Placement& placement, VisibilityLayout layout);
-  // About the bytes the default layout takes for `scene`, before building it (the per-frame
-  // layout grows with frames times moving faces).
+  // About the bytes the default layout takes for `scene`, before building it (it grows with
+  // frames times moving faces).
   static uint64_t estimatedBytes(const Scene& scene);
   ~Visibility();
   Visibility(const Visibility&) = delete;
