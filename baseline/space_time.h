@@ -6,7 +6,8 @@
 
 namespace strad {
 
-// One HierarchicalSolver over every frame; the observer hears the converged hierarchy once.
+// One HierarchicalSolver over every frame, or one per window (settings.windowFrames), each freed
+// before the next; the observer hears each converged hierarchy with its window.
 Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress = {},
                         const SolutionObserver& observer = {});
 

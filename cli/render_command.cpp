@@ -278,10 +278,18 @@ int runRenderCommand(const Arguments& arguments) {
     sink = std::make_unique<Mp4Movie>(movie, imageWidth, render.height, ms);
   const ThreadLimit threads(settings.threads);
   const SolveSetup setup(scene, settings);
+  // Windows are solved in order, and each renders its own frames.
+  if (!movie.empty() && (sideBySide || mode == Mode::SpaceTime) &&
+      setup.settings(Mode::SpaceTime).windowFrames != 0 &&
+      !std::is_sorted(frames.begin(), frames.end()))
+    throw InputError("--frame",
+                     "a movie of a space-time solve in windows shows its frames in "
+                     "increasing order: give them so, or --window-frames 0");
   // Static frames are solved one at a time, each freed before the next; a space-time solve
-  // serves every frame from its one hierarchy, rendered while the observer holds it.
-  const auto renderFrames = [&](const HierarchicalSolver* spaceTime) {
+  // serves the frames of each window from its hierarchy, rendered while the observer holds it.
+  const auto renderFrames = [&](const HierarchicalSolver* spaceTime, FrameWindow window) {
     for (int frame : frames) {
+      if (frame < window.begin || frame >= window.end) continue;
       Image image;
       if (!spaceTime || sideBySide)
         image =
@@ -294,13 +302,14 @@ int runRenderCommand(const Arguments& arguments) {
       }
       sink->add(frame, toneMap(image, exposure));
     }
-    sink->finish();
   };
   if (sideBySide || mode == Mode::SpaceTime)
-    solveSpaceTime(setup, {},
-                   [&](const HierarchicalSolver& solver, FrameWindow) { renderFrames(&solver); });
+    solveSpaceTime(setup, {}, [&](const HierarchicalSolver& solver, FrameWindow window) {
+      renderFrames(&solver, window);
+    });
   else
-    renderFrames(nullptr);
+    renderFrames(nullptr, {0, setup.frames()});
+  sink->finish();
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "solver/hr/frame_windows.h"
 #include "solver/hr/oracle.h"
 #include "solver/scene/scene_loader.h"
 #include "solver/util/atomic_file.h"
@@ -99,6 +100,17 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
       [settings](const std::string& v) {
         settings->clustering = *clusteringNamed(parseChoice("--clustering", v, clusteringNames()));
         settings->given->insert("clustering");
+      });
+  commandLine.addOption(
+      "--window-frames", "N",
+      "space-time: solve the animation as consecutive windows of at most N frames, each a "
+      "hierarchy of its own freed before the next, so that memory follows the window; 0 for "
+      "the whole animation in one (default: windows of " +
+          std::to_string(kLongAnimationWindow) + " frames for an animation of more than " +
+          std::to_string(kLongAnimationFrames) + ", else 0)",
+      [settings](const std::string& v) {
+        settings->windowFrames = parseInteger("--window-frames", v, 0);
+        settings->given->insert("window_frames");
       });
 }
 

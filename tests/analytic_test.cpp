@@ -32,6 +32,7 @@ struct AnalyticCase {
   // Refinement settings of the solves; none: each mode's defaults, as users run it.
   std::optional<double> eps, minArea;
   std::vector<Mode> modes{kModes.begin(), kModes.end()};
+  int windowFrames = 0;  // space-time's windows (settings.windowFrames); 0: the whole animation
 };
 
 // blocker-crossing's description: F unshadowed (the parallel-rectangles formula); at frames 10 to
@@ -39,6 +40,8 @@ struct AnalyticCase {
 // of 200,000 point pairs agrees within its standard error, 0.0003).
 const Truth kClear{0.199825, 0, [](int k) { return k < 10 || k > 14; }};
 const Truth kShadowed{0.1260452, 1e-8, [](int k) { return k >= 10 && k <= 14; }};
+// Windows of blocker-crossing's 40 frames with a seam inside its shadow (frames 10 to 14).
+constexpr int kSeamWindow = 7;
 
 // The exact values come from the scenes' descriptions (scripts/scenegen/analytic.py computes
 // them from the closed forms: parallel and perpendicular rectangles, E / (1 - rho); the hinged
@@ -83,6 +86,15 @@ const std::vector<AnalyticCase>& analyticCases() {
        0.002,
        std::nullopt,
        {Mode::SpaceTime}},
+      // In windows of at most 7 frames ([0, 6), [6, 13), [13, 20) ...): a seam at frame 13 cuts
+      // the shadow, one at 6 and one at 20 lie beside it, and each window is a solve of its own.
+      {"blocker-crossing",
+       {"receiver_square"},
+       {kClear, kShadowed},
+       std::nullopt,
+       std::nullopt,
+       {Mode::SpaceTime},
+       kSeamWindow},
   };
   return cases;
 }
@@ -113,10 +125,11 @@ const std::optional<double> kDefaults;
 // The case of `sceneName` at `eps` (kDefaults: at the defaults) solved in its modes with each of
 // `oracles`, checked at every frame one of its truths holds at.
 void checkAnalyticCase(const std::string& sceneName, std::optional<double> eps,
-                       const std::vector<std::string>& oracles = knownOracleNames()) {
+                       const std::vector<std::string>& oracles = knownOracleNames(),
+                       int windowFrames = 0) {
   const auto& cases = analyticCases();
   const auto c = std::find_if(cases.begin(), cases.end(), [&](const AnalyticCase& a) {
-    return a.scene == sceneName && a.eps == eps;
+    return a.scene == sceneName && a.eps == eps && a.windowFrames == windowFrames;
   });
   REQUIRE(c != cases.end());
   const Scene scene = test::analyticScene(c->scene);
@@ -126,9 +139,14 @@ void checkAnalyticCase(const std::string& sceneName, std::optional<double> eps,
       settings.eps = c->eps;
       settings.minArea = c->minArea.value_or(0.0);
       settings.oracle = oracle;
+      if (c->windowFrames != 0) {
+        settings.windowFrames = c->windowFrames;
+        settings.given->insert("window_frames");
+      }
       const SolveSetup setup(scene, settings);
       const Solution solution = solve(setup, mode);
-      INFO(mode << ", " << oracle << ", eps " << setup.settings(mode).eps.value());
+      INFO(mode << ", " << oracle << ", eps " << setup.settings(mode).eps.value() << ", windows of "
+                << setup.settings(mode).windowFrames);
       REQUIRE(solution.frames == scene.animation.frames);
       // Every listed object is found, and checked at every frame a truth holds at.
       int heldFrames = 0, checked = 0;
@@ -218,6 +236,34 @@ TEST_CASE("analytic: the crossing blocker's every frame in space-time at eps 0.0
   std::vector<std::string> oracles = knownOracleNames();
   std::erase(oracles, "bf-receiver");
   checkAnalyticCase("blocker-crossing", 0.002, oracles);
+}
+
+TEST_CASE(
+    "analytic: the crossing blocker's every frame in space-time windows, a seam in its "
+    "shadow",
+    "[analytic]") {
+  checkAnalyticCase("blocker-crossing", kDefaults, {"bf", "bf-uniform"}, kSeamWindow);
+}
+TEST_CASE("analytic: windows and the whole animation agree where a seam cuts the shadow",
+          "[analytic]") {
+  // Each within what eps allows of the truth, so within twice that of each other.
+  const Scene scene = test::analyticScene("blocker-crossing");
+  SolverSettings whole, windowed;
+  windowed.windowFrames = kSeamWindow;
+  windowed.given->insert("window_frames");
+  const SolveSetup wholeSetup(scene, whole), windowedSetup(scene, windowed);
+  REQUIRE(windowedSetup.settings(Mode::SpaceTime).windowFrames == kSeamWindow);
+  REQUIRE(wholeSetup.settings(Mode::SpaceTime).windowFrames == 0);
+  const Solution a = solveSpaceTime(wholeSetup), b = solveSpaceTime(windowedSetup);
+  const double eps = wholeSetup.settings(Mode::SpaceTime).eps.value();
+  REQUIRE(a.frames == b.frames);
+  REQUIRE(a.objects[1].name == "receiver_square");
+  for (int k = 0; k < a.frames; ++k) {
+    const Truth& truth = kShadowed.holds(k) ? kShadowed : kClear;
+    const double allowed = 2 * toleranceFor(truth, eps, scene) * truth.value;
+    INFO("frame " << k << ", allowed " << allowed);
+    CHECK(std::abs(a.objects[1].perFrame[k].x - b.objects[1].perFrame[k].x) <= allowed);
+  }
 }
 
 TEST_CASE("analytic: the crossing blocker's shadow converges with the rays per link",

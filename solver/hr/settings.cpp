@@ -1,5 +1,6 @@
 #include "solver/hr/settings.h"
 
+#include "solver/hr/frame_windows.h"
 #include "solver/scene/placement.h"
 #include "solver/scene/scene.h"
 
@@ -33,6 +34,15 @@ SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Pla
   else
     resolved.minArea = given.minAreaFraction * total;
   if (!resolved.eps) resolved.eps = defaultEps(mode, placement);
+  // Windows only where something moves: without relative motion the whole animation costs
+  // what a frame costs, and each window would cost it again.
+  if (mode == Mode::SpaceTime)
+    resolved.windowFrames =
+        placement.hasRelativeMotion()
+            ? resolvedWindowFrames(given.windowFrames,
+                                   given.given && given.given->count("window_frames"),
+                                   placement.frames())
+            : 0;
   return resolved;
 }
 

@@ -58,6 +58,10 @@ struct SolverSettings {
   // Whether links start at the top of a tree of clusters over the faces (hr/cluster_tree.h),
   // or between every pair of faces that may see each other.
   Clustering clustering = Clustering::Off;
+  // Space-time only: frames per window (hr/frame_windows.h), the animation solved as
+  // consecutive windows of at most this many frames, each a space-time solve of its own, so
+  // that memory follows the window rather than the animation. 0: the whole animation in one.
+  int windowFrames = 0;
   // The memory cap (util/memory_cap.h), checked once per refinement round and before the
   // visibility structures are built; 0 for none. Not a report setting: it changes whether a
   // run ends, never its numbers.
@@ -72,9 +76,11 @@ class Placement;
 // The settings a run of `mode` takes on the scene placed by `placement`, resolved once for the
 // solver, the oracle and the report: eps the one given, else the mode's default; minArea and
 // minAreaFraction both set, the one given and the other derived from the scene's total area.
-// Space-time's default eps is kSpaceTimeEps where something moves relative to something else.
-// With no relative motion nothing splits in time, the hierarchy is a frame's and so is its error
-// at any eps: it takes frame by frame's, and costs what a frame costs.
+// Space-time's default eps is kSpaceTimeEps where something moves relative to something else,
+// and its window then the one resolvedWindowFrames gives (hr/frame_windows.h); frame by frame
+// keeps the window given, which it does not read. With no relative motion nothing splits in
+// time, the hierarchy is a frame's and so is its error at any eps: space-time takes frame by
+// frame's eps and one window, and costs what a frame costs.
 SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Placement& placement);
 
 // The report keys of the settings that took their defaults (none given): the built-in value, the
@@ -99,6 +105,7 @@ void forEachField(Visit&& visit,
   visit("time_samples", s.timeSamples...);
   visit("time_basis", s.timeBasis...);
   visit("clustering", s.clustering...);
+  visit("window_frames", s.windowFrames...);
 }
 
 }  // namespace strad

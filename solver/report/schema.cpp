@@ -66,16 +66,15 @@ void read(const JsonCursor& c, Clustering& x) {
 
 struct Reader {
   const JsonCursor& c;
+  // The settings named by an enum, and the window, came after the first reports, which had
+  // their defaults: the constant time basis, no clusters, the whole animation in one window.
   template <typename V>
   void operator()(const char* key, V& value) const {
-    read(c[key], value);
-  }
-  // The settings named by an enum came after the first reports, which had their defaults: the
-  // constant time basis, no clusters.
-  template <typename E>
-  requires std::is_enum_v<E>
-  void operator()(const char* key, E& value) const {
-    if (const auto found = c.find(key)) read(*found, value);
+    if (std::is_enum_v<V> || std::string_view(key) == "window_frames") {
+      if (const auto found = c.find(key)) read(*found, value);
+    } else {
+      read(c[key], value);
+    }
   }
 };
 
@@ -158,6 +157,7 @@ SolverSettings readSettings(const JsonCursor& c) {
           settings.quadratureOrder >= 1 && settings.quadratureOrder <= kMaxQuadratureOrder,
           "in [1, " + std::to_string(kMaxQuadratureOrder) + "]");
   require("time_samples", settings.timeSamples >= 1, ">= 1");
+  if (c.find("window_frames")) require("window_frames", settings.windowFrames >= 0, ">= 0");
   const std::vector<std::string> oracles = knownOracleNames();
   if (std::find(oracles.begin(), oracles.end(), settings.oracle) == oracles.end())
     c["oracle"].fail("is \"" + settings.oracle + "\", not an oracle (known: " + commaList(oracles) +
