@@ -4,6 +4,8 @@
 Run from anywhere: /usr/bin/python3 scripts/make_scenes.py [FOLDER]
 Given a FOLDER, the scenes go there in the same layout instead of into scenes/ (so that
 tests/scenegen_test.py can compare them with the committed ones).
+/usr/bin/python3 scripts/make_scenes.py --long-actor FRAMES FILE writes ACTOR played forth and
+back to FRAMES frames (a multiple of 75), for the measurements of long animations.
 Standard library only; the scenes are built by the scenegen package next to this script. Every
 scene is checked before it is written (scenegen/validation.py): faces are non-degenerate, planar
 and convex (except the measured, slightly bent Cornell walls, which the loader splits),
@@ -21,7 +23,7 @@ from scenegen.analytic import (check_form_factor_formulas, make_blocker_blink,
                                make_parallel_squares, make_perpendicular_squares,
                                make_static_room)
 from scenegen.cornell import make_cornell, make_cornell_moving
-from scenegen.paper_scenes import make_actor, make_light
+from scenegen.paper_scenes import make_actor, make_light, make_long_actor
 from scenegen.validation import SceneError, validate
 from scenegen.writer import write_scene
 
@@ -29,9 +31,30 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENES_DIR = os.path.join(REPO, "scenes")
 
 
+def write_checked(scene, path, shown):
+    try:
+        faces, bent = validate(scene)
+    except SceneError as e:
+        print("error: " + str(e), file=sys.stderr)
+        return 1
+    write_scene(scene, path)
+    moving = sum(1 for o in scene.objects if "motion" in o)
+    note = " (%d bent quad split by the loader)" % bent if bent else ""
+    print("%-44s %4d faces%s, %d objects (%d moving)" % (
+        shown, faces, note, len(scene.objects), moving))
+    return 0
+
+
 def main(argv):
+    if len(argv) == 4 and argv[1] == "--long-actor":
+        try:
+            scene = make_long_actor(int(argv[2]))
+        except ValueError as e:
+            print("error: " + str(e), file=sys.stderr)
+            return 2
+        return write_checked(scene, argv[3], argv[3])
     if len(argv) > 2:
-        print("usage: make_scenes.py [FOLDER]", file=sys.stderr)
+        print("usage: make_scenes.py [FOLDER] | --long-actor FRAMES FILE", file=sys.stderr)
         return 2
     out_dir = argv[1] if len(argv) == 2 else SCENES_DIR
     check_form_factor_formulas()
@@ -59,17 +82,9 @@ def main(argv):
         (make_static_room(), "analytic/static-room.json"),
     ]
     for scene, relpath in scenes:
-        try:
-            faces, bent = validate(scene)
-        except SceneError as e:
-            print("error: " + str(e), file=sys.stderr)
-            return 1
-        write_scene(scene, os.path.join(out_dir, relpath))
-        moving = sum(1 for o in scene.objects if "motion" in o)
-        note = " (%d bent quad split by the loader)" % bent if bent else ""
         shown = "scenes/" + relpath if len(argv) < 2 else os.path.join(out_dir, relpath)
-        print("%-44s %4d faces%s, %d objects (%d moving)" % (
-            shown, faces, note, len(scene.objects), moving))
+        if write_checked(scene, os.path.join(out_dir, relpath), shown):
+            return 1
     return 0
 
 

@@ -222,6 +222,22 @@ class PaperFromFixtures(Rendered):
         self.assertRow(doubling, "links", "{:,}".format(a), "{:,}".format(b),
                        "%+.0f %%" % (100 * (b / a - 1)))
 
+    def test_long_animations_whole_and_in_windows(self):
+        doubling = section(self.paper, 4)
+        per_frame = fixture("actor-bench.json")["static"]["timing"]["total_s"] / 75
+        self.assertRow(doubling, "75", "4.00 s (1.00x)", "40.0 MB (1.00x)", "20.0 MB", "", "", "",
+                       seconds(75 * per_frame))
+        self.assertRow(doubling, "3000", "", "", "", "100.0 s (25.00x)", "60.0 MB (1.50x)",
+                       "30.0 MB", seconds(3000 * per_frame))
+        self.assertIn("in windows of at most 150 frames", doubling)
+
+    def test_seams_beside_the_whole_solve_at_the_same_settings(self):
+        doubling = section(self.paper, 4)
+        self.assertRow(doubling, "ACTOR", "bf", "whole", "10.6 %", "3.4 %", "2.9 %", "1,100,000",
+                       "46.0 MB", "25.0 s")
+        self.assertRow(doubling, "ACTOR", "bf", "windows of 25", "10.4 %", "3.3 %", "3.1 %",
+                       "1,800,000", "22.0 MB", "20.0 s")
+
     def test_indirect_time_and_a_scene_not_run(self):
         bench = fixture("actor-bench.json")
         direct = {m: fixture("direct/actor-%s-direct.json" % m)["timing"]["total_s"]
@@ -278,11 +294,15 @@ class PaperFromFixtures(Rendered):
         files = section(self.paper, 9)
         listed = 0
         for path in glob.glob(os.path.join(FIXTURES, "**", "*.json"), recursive=True):
-            self.assertIn("- `%s`\n" % os.path.relpath(path, FIXTURES), files)
+            relative = os.path.relpath(path, FIXTURES)
+            if relative.startswith("sweeps/actor/"):
+                continue  # a sweep's runs are listed as their folder
+            self.assertIn("- `%s`\n" % relative, files)
             listed += 1
-        # The fixtures: a sweep, a reference, two benches, the lifetimes, three doubling runs and
-        # two direct-only solves.
-        self.assertEqual(listed, 10)
+        self.assertIn("- `sweeps/actor/ (1 solve reports, one a run)`\n", files)
+        # The fixtures: a sweep, a reference, two benches, the lifetimes, three doubling runs, two
+        # direct-only solves, two long animations and a windowed solve.
+        self.assertEqual(listed, 13)
         self.assertIn("docs/spec-extensions.md", files)
         self.assertIn("took %d s up to it" % WALL_TIME, files)
 
@@ -360,6 +380,8 @@ class MissingReports(Rendered):
                               (3, "No bench report found."),
                               (4, "Not run (needs reports/doubling/actor-spacetime-1.json and "
                                   "reports/doubling/actor-150-spacetime-1.json)."),
+                              (4, "Not run (needs reports/lengths/actor-75-whole.json)."),
+                              (4, "Not run (needs reports/windows)."),
                               (6, "No lifetimes report found."),
                               (8, "Not rendered.")):
             self.assertIn(words, section(self.paper, number))

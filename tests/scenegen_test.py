@@ -32,7 +32,10 @@ from scenegen.analytic import (BLOCKED_UNCERTAINTY, BLOCKER_CENTRE,  # noqa: E40
                                ff_parallel_rectangles, ff_perpendicular_rectangles,
                                ff_unit_squares_blocked, ff_unit_squares_blocked_monte_carlo,
                                make_blocker_crossing)
+from scenegen.motion import forth_and_back, pose_at, walking_motion  # noqa: E402
+from scenegen.paper_scenes import ACTOR1_PATH, make_long_actor  # noqa: E402
 from scenegen.scene import world_aabb  # noqa: E402
+from scenegen.validation import validate  # noqa: E402
 
 
 def gauss_legendre(n):
@@ -228,6 +231,29 @@ class HingedSquares(unittest.TestCase):
             f = ff_hinged_squares(0.0, far_edge=(c, z))
             self.assertEqual(stated(scene["description"], "Exact form factor F = "),
                              round(f, 7), name)
+
+
+class ForthAndBack(unittest.TestCase):
+    def test_every_second_pass_plays_the_motion_backward(self):
+        motion = walking_motion(ACTOR1_PATH, 0.0, 3.0)
+        long = forth_and_back(motion, 4)
+        times = [k["time"] for k in long["keyframes"]]
+        self.assertTrue(all(a < b for a, b in zip(times, times[1:])))
+        self.assertAlmostEqual(times[-1], 12.0)
+        for t in (0.0, 0.4, 1.3, 2.9, 3.0):
+            forward = pose_at(motion, t)
+            for at in (t, 6.0 - t, 6.0 + t, 12.0 - t):
+                q, x = pose_at(long, at)
+                for a, b in zip(q + x, forward[0] + forward[1]):
+                    self.assertAlmostEqual(a, b, places=6)
+
+    def test_a_long_actor_is_a_valid_scene_of_its_length(self):
+        scene = make_long_actor(300)
+        validate(scene)
+        self.assertEqual(scene.animation["frames"], 300)
+        self.assertAlmostEqual(scene.animation["duration"], 12.0)
+        with self.assertRaises(ValueError):
+            make_long_actor(100)
 
 
 class CommittedScenes(unittest.TestCase):

@@ -38,13 +38,16 @@ case $what in
 bench 2
 direct_only 4
 doubling 6
+length 6
 lifetimes 2
+long_actor 4
 movie 2
 paper 1
 reference 4
 render 2
 sweep 4
-sweep_run $1"
+sweep_run $1
+windows_run 4"
     }
     dry_run() {
       snakemake_in --configfile "$work/config.yaml" -n -F --quiet "$@" >"$work/dry-run.txt" 2>&1 ||
@@ -52,7 +55,8 @@ sweep_run $1"
       job_counts "$work/dry-run.txt" >"$work/counts.txt"
     }
     # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
-    # 2 time bases) sweep solves; 2 x 3 doubling runs.
+    # 2 time bases) sweep solves; 2 x 3 doubling runs; ACTOR at 4 lengths, solved whole at 3 and
+    # in windows at 3; 2 scenes x 2 variants in windows against the reference.
     dry_run
     expect_counts "$work/counts.txt" "$(main_job_counts 40)"
     # The full profile: 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and

@@ -104,3 +104,18 @@ main_job:
   # each mode's default run).
   eps: 0.001
   energy_thresholds: [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5]
+  # The seams of windows: each scene in space-time at its defaults in windows of
+  # `window_frames` (two seams in 75 frames), against the reference, beside the sweep's run of
+  # the same variant at the same settings over the whole animation.
+  seams:
+    scenes: [actor, light]
+    variants: [bf, bf-uniform+linear]
+    window_frames: 25
+  # Long animations: ACTOR played forth and back (scripts/make_scenes.py --long-actor) to each
+  # length, solved in space-time at the eps above, in a process of its own each: whole where
+  # one hierarchy fits comfortably, and in windows of `window_frames` (docs/formulation.md,
+  # section 10).
+  lengths:
+    whole: [75, 300, 750]
+    windows: [300, 750, 3000]
+    window_frames: 150

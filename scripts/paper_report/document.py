@@ -4,7 +4,7 @@ import os
 
 from .figures import Figures
 from .reports import ORACLE_SCENES, SCENES, bench_path, found, lifetimes_path, sweep_path
-from .sections.doubling import section_doubling
+from .sections.doubling import section_doubling, section_lengths, section_seams
 from .sections.files import section_files
 from .sections.frames import section_frames
 from .sections.indirect import section_indirect
@@ -43,6 +43,8 @@ def sections(reports, wall_time, profile=None):
     parts += section_oracles(oracle_sweeps, figures)
     parts += section_results(benches)
     parts += section_doubling(reports)
+    parts += section_lengths(reports, benches)
+    parts += section_seams(reports)
     parts += section_indirect(reports, benches)
     parts += section_table1(lifetimes, figures)
     parts += section_plots(figures, benches, lifetimes)

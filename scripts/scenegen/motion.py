@@ -80,3 +80,19 @@ def scale_motion_time(motion, factor):
         k2["time"] = round(k["time"] * factor, 6)
         keys.append(k2)
     return {"keyframes": keys}
+
+
+def forth_and_back(motion, passes):
+    """The motion played forward, then backward, and so on, `passes` times in all: pass p runs
+    over [p T, (p + 1) T], T the motion's last keyframe time, backward on odd passes."""
+    keys = motion["keyframes"]
+    period = keys[-1]["time"]
+    out = []
+    for p in range(passes):
+        order = keys if p % 2 == 0 else list(reversed(keys))
+        for k in order[1:] if p > 0 else order:
+            t = k["time"] if p % 2 == 0 else period - k["time"]
+            k2 = dict(k)
+            k2["time"] = round(p * period + t, 6)
+            out.append(k2)
+    return {"keyframes": out}

@@ -1,6 +1,6 @@
 """The paper's scenes: ACTOR (and ACTOR-150, its doubling experiment) and LIGHT."""
 
-from .motion import keyframe, scale_motion_time, walking_motion
+from .motion import forth_and_back, keyframe, scale_motion_time, walking_motion
 from .room import LAMP_X, add_ceiling_lamp, add_furniture, add_room_shell, room_materials
 from .scene import Scene
 
@@ -22,7 +22,7 @@ def room_camera(s):
     s.set_camera((3.0, 1.9, 4.85), (3.0, 1.0, 1.0), 75)
 
 
-def make_actor(duration, frames, time_scale, name):
+def make_actor(duration, frames, time_scale, name, passes=1):
     d = ("The paper's ACTOR scene (Damez & Sillion 1999, section 3.1, Fig. 1 left): a furnished "
          "6 x 3 x 5 m room (y up, floor at y = 0; camera near the front wall z = 5 looking at "
          "the back wall z = 0, so +x is on the right) with a desk under a window, a desk chair, "
@@ -38,6 +38,9 @@ def make_actor(duration, frames, time_scale, name):
               "every keyframe time scaled by %g, so the actors move at 1/%g of the speed and "
               "each frame sees the same small displacement divided by %g; the frame rate "
               "(25 frames per second) is unchanged." % (time_scale, time_scale, time_scale))
+    if passes > 1:
+        d += (" Played forth and back, %d passes of 75 frames: the actors walk their paths "
+              "backward on every second pass." % passes)
     s = Scene(name, d, duration, frames)
     room_materials(s)
     s.material("actor1_cloth", (0.60, 0.30, 0.20))
@@ -47,12 +50,19 @@ def make_actor(duration, frames, time_scale, name):
     add_furniture(s)
     for side in ("left", "right"):
         add_ceiling_lamp(s, side)
-    add_actor(s, "actor1", "actor1_cloth",
-              scale_motion_time(walking_motion(ACTOR1_PATH, 0.0, 3.0), time_scale))
-    add_actor(s, "actor2", "actor2_cloth",
-              scale_motion_time(walking_motion(ACTOR2_PATH, 0.0, 3.0), time_scale))
+    for actor, path in (("actor1", ACTOR1_PATH), ("actor2", ACTOR2_PATH)):
+        motion = scale_motion_time(walking_motion(path, 0.0, 3.0), time_scale)
+        add_actor(s, actor, actor + "_cloth", forth_and_back(motion, passes))
     room_camera(s)
     return s
+
+
+def make_long_actor(frames):
+    """ACTOR played forth and back to `frames` frames (a multiple of 75), at 25 frames a second:
+    the memory and time of long animations."""
+    if frames % 75 != 0 or frames <= 0:
+        raise ValueError("a long ACTOR has a multiple of 75 frames, not %d" % frames)
+    return make_actor(frames / 25.0, frames, 1.0, "actor-%d" % frames, frames // 75)
 
 
 def make_light():
