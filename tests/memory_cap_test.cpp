@@ -70,7 +70,7 @@ TEST_CASE("a JSON document is counted as it is parsed and stops at the cap", "[m
 
 TEST_CASE("visibility over many frames is refused before it is built when it cannot fit",
           "[memory]") {
-  // 65,535 frames of 2,000 moving quads: one BVH a frame, about 30 GiB.
+  // 65,535 frames of 2,000 moving quads: each quad's vertices at every frame, about 30 GiB.
   SceneBuilder builder("many", kMaxFrames, 1.0);
   const uint32_t m = builder.material("m", 0.5, 1.0);
   builder.object("moving", Motion({{0.0, Pose{}}, {1.0, Pose{glm::dquat(1, 0, 0, 0), Vec3(1)}}}));
@@ -84,7 +84,7 @@ TEST_CASE("visibility over many frames is refused before it is built when it can
                                       "(estimated): "));
 }
 
-TEST_CASE("the visibility estimate bounds what the per-frame layout takes", "[memory]") {
+TEST_CASE("the visibility estimate bounds what the default layout takes", "[memory]") {
   SceneBuilder builder("moving", 3000, 1.0);
   const uint32_t m = builder.material("m", 0.5, 1.0);
   builder.object("room").box(m, Vec3(0), Vec3(10), true, 4);
@@ -100,7 +100,8 @@ TEST_CASE("the visibility estimate bounds what the per-frame layout takes", "[me
   // Signed: a resident set that shrank meanwhile is a negative growth, not a wrapped one.
   const int64_t used = int64_t(residentSetBytes()) - before;
   INFO("measured " << used << ", estimated " << Visibility::estimatedBytes(scene));
-  CHECK(used > 3000 * 4096);  // one scene a frame: the estimate is not of nothing
+  // 20 moving quads at 3,000 frames, 48 bytes of vertices each: the estimate is not of nothing.
+  CHECK(used > 20 * 3000 * 48);
   CHECK(int64_t(Visibility::estimatedBytes(scene)) >= used);
 }
 
@@ -147,6 +148,16 @@ TEST_CASE("65,535 frames is the limit: one more is bad input, and visibility mus
   CHECK(tooMany.err == "error: " + path.string() +
                            ":/animation/frames: frames must lie in [1, 65535], found 65536\n");
 
+  // 40 moving faces (an OBJ grid): their vertices at every frame outweigh the two objects'
+  // radiosity at every frame, which is checked before.
+  std::string grid;
+  for (int i = 0; i <= 40; ++i)
+    grid += "v " + std::to_string(i) + " 0 0\nv " + std::to_string(i) + " 0 1\n";
+  for (int i = 0; i < 40; ++i)
+    grid += "f " + std::to_string(2 * i + 1) + " " + std::to_string(2 * i + 3) + " " +
+            std::to_string(2 * i + 4) + " " + std::to_string(2 * i + 2) + "\n";
+  test::writeFile(dir / "grid.obj", grid);
+  scene["objects"][1]["shape"] = {{"type", "obj"}, {"path", "grid.obj"}};
   scene["animation"]["frames"] = kMaxFrames;
   test::writeFile(path, scene.dump());
   const test::Run capped =
