@@ -102,6 +102,15 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
         settings->given->insert("clustering");
       });
   commandLine.addOption(
+      "--memo-budget", "BYTES",
+      "the bytes the frame sample memo may hold (suffix K, M or G; 0 for no memo): it saves "
+      "form factors and rays where links are split in time, never changes a radiosity (default " +
+          formatBytes(settings->memoBudgetBytes) + ")",
+      [settings](const std::string& v) {
+        settings->memoBudgetBytes = v == "0" ? 0 : parseByteCount("--memo-budget", v);
+        settings->given->insert("memo_budget");
+      });
+  commandLine.addOption(
       "--window-frames", "N",
       "space-time: solve the animation as consecutive windows of at most N frames, each a "
       "hierarchy of its own freed before the next, so that memory follows the window; 0 for "

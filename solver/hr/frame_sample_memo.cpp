@@ -30,32 +30,42 @@ void FrameSampleMemo::keep() {
   t.kept.insert(t.kept.end(), t.estimate.begin(), t.estimate.end());
 }
 
-void FrameSampleMemo::nextRound() {
-  previous_ = std::vector<Entry>();
-  size_t kept = 0;
-  for (const PerThread& t : threads_) kept += t.kept.size();
-  previous_.reserve(kept);
+namespace {
+
+constexpr auto byKey = [](const auto& a, const auto& b) { return a.key < b.key; };
+constexpr auto sameKey = [](const auto& a, const auto& b) { return a.key == b.key; };
+
+}  // namespace
+
+void FrameSampleMemo::endBlock() {
+  const size_t start = kept_.size();
   for (PerThread& t : threads_) {
-    previous_.insert(previous_.end(), t.kept.begin(), t.kept.end());
-    t.kept = std::vector<Entry>();  // its capacity too: the memo holds one round's samples, not two
+    kept_.insert(kept_.end(), t.kept.begin(), t.kept.end());
+    t.kept.clear();
   }
   // Equal keys hold equal samples, so which of them stays does not matter.
-  const auto byKey = [](const Entry& a, const Entry& b) { return a.key < b.key; };
-  std::sort(previous_.begin(), previous_.end(), byKey);
-  previous_.erase(std::unique(previous_.begin(), previous_.end(),
-                              [](const Entry& a, const Entry& b) { return a.key == b.key; }),
-                  previous_.end());
+  std::sort(kept_.begin() + ptrdiff_t(start), kept_.end(), byKey);
+  kept_.erase(std::unique(kept_.begin() + ptrdiff_t(start), kept_.end(), sameKey), kept_.end());
+  // What the blocks before left of the budget: the block's smallest keys take it.
+  const uint64_t held = previous_.size() + start;
+  const uint64_t room = budgetEntries_ > held ? budgetEntries_ - held : 0;
+  if (kept_.size() - start > room) kept_.resize(start + size_t(room));
+}
+
+void FrameSampleMemo::nextRound() {
+  endBlock();
+  // Blocks may keep the same key twice; each is sorted, so a stable merge of them is sorted.
+  std::stable_sort(kept_.begin(), kept_.end(), byKey);
+  kept_.erase(std::unique(kept_.begin(), kept_.end(), sameKey), kept_.end());
+  previous_.swap(kept_);
+  kept_ = std::vector<Entry>();  // its capacity too: the memo holds one round's samples, not two
+  for (PerThread& t : threads_) t.kept = std::vector<Entry>();
 }
 
 void FrameSampleMemo::clear() {
   previous_ = std::vector<Entry>();
+  kept_ = std::vector<Entry>();
   for (PerThread& t : threads_) t = {};
-}
-
-uint64_t FrameSampleMemo::bytes() const {
-  uint64_t entries = previous_.size();
-  for (const PerThread& t : threads_) entries += t.kept.size();
-  return entries * sizeof(Entry);
 }
 
 }  // namespace strad

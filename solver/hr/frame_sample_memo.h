@@ -9,7 +9,9 @@
 // (docs/measurements/2026-12-17-frame-sample-memo.md); bytes() now counts the entries held.
 //
 // A hit returns what the estimate would compute, so the solution is the same with the memo
-// or without it, with any number of threads.
+// or without it, with any number of threads, and at any budget. The budget bounds the entries
+// held: estimates run in blocks, and after each block its kept samples join the memo, smallest
+// keys first, while they fit; so which are kept does not depend on the threads either.
 #pragma once
 
 #include <cstdint>
@@ -40,18 +42,25 @@ class FrameSampleMemo {
   const FrameSample* find(const FrameSampleKey& key) const;
 
   // The calling worker thread's estimate in progress: begin() forgets the samples of its last
-  // estimate, add() notes one, keep() saves them for the next round.
+  // estimate, add() notes one, keep() sets them aside for the next round.
   void begin();
   void add(const FrameSampleKey& key, const FrameSample& sample);
   void keep();
 
-  // Ends a round: what it kept is what find() sees in the next, and the rest is dropped.
+  // The bytes of entries the memo may hold (bytes()); without, no bound.
+  void setBudget(uint64_t bytes) { budgetEntries_ = bytes / sizeof(Entry); }
+  // Ends a block of estimates, serially: the samples its estimates set aside join this round's,
+  // those of the smallest keys first while the budget allows, and the rest are dropped.
+  void endBlock();
+  // Ends a round (and its last block): what it kept is what find() sees in the next, and the
+  // rest is dropped.
   void nextRound();
   void clear();
   // The entries held, the round before's and those kept in this one, times sizeof(Entry): the
   // same for any number of threads. It leaves out what depends on which worker ran which
-  // estimate: the vectors' spare capacity and each worker's buffer of its last estimate.
-  uint64_t bytes() const;
+  // estimate: the vectors' spare capacity, each worker's buffer of its last estimate, and the
+  // samples of the block under way, not yet kept.
+  uint64_t bytes() const { return (previous_.size() + kept_.size()) * sizeof(Entry); }
 
  private:
   struct Entry {
@@ -59,10 +68,12 @@ class FrameSampleMemo {
     FrameSample sample;
   };
   struct PerThread {
-    std::vector<Entry> estimate, kept;
+    std::vector<Entry> estimate, kept;  // kept: set aside in the block under way
   };
   std::vector<PerThread> threads_;
   std::vector<Entry> previous_;  // sorted by key
+  std::vector<Entry> kept_;      // this round's, block after block, each block's sorted by key
+  uint64_t budgetEntries_ = UINT64_MAX;
 };
 
 }  // namespace strad

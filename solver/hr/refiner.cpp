@@ -25,7 +25,10 @@ class Refiner::WorkPerThread {
 };
 
 Refiner::Refiner(SolveState& state)
-    : state_(state), planner_(state), splitter_(state.hierarchy), frameSamples_(state.hierarchy) {}
+    : state_(state),
+      planner_(state),
+      splitter_(state.hierarchy),
+      frameSamples_(state.hierarchy, state.settings.memoBudgetBytes) {}
 
 MadeLink Refiner::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work) const {
   const Hierarchy& hierarchy = state_.hierarchy;
@@ -33,9 +36,8 @@ MadeLink Refiner::makeLink(uint32_t receiver, uint32_t sender, OracleWork& work)
   // which carries no light. Nor does a link whose receiver reflects none or whose sender can
   // never be bright. Without clusters the initial links leave these out already, and their
   // children join the same faces.
-  if (!hierarchy.clusters().empty() &&
-      ((receiver == sender && !hierarchy.isCluster(receiver)) || !state_.reflects(receiver) ||
-       !state_.maySend(sender)))
+  if (!hierarchy.clusters().empty() && ((receiver == sender && !hierarchy.isCluster(receiver)) ||
+                                        !state_.reflects(receiver) || !state_.maySend(sender)))
     return {};
   if (work.memo) work.memo->begin();
   const LinkEstimate e = state_.oracle.estimate(hierarchy, receiver, sender, work);
@@ -53,8 +55,11 @@ void Refiner::linkFaces() {
   const std::vector<std::pair<uint32_t, uint32_t>> pairs = initialLinkPairs(state_);
   std::vector<MadeLink> candidates(pairs.size());
   WorkPerThread work(frameSamples_.forRound());
-  parallelFor(pairs.size(), [&](size_t i) {
-    candidates[i] = makeLink(pairs[i].first, pairs[i].second, work.local());
+  frameSamples_.inBlocks(pairs.size(), [&](size_t begin, size_t end) {
+    parallelFor(end - begin, [&](size_t j) {
+      const size_t i = begin + j;
+      candidates[i] = makeLink(pairs[i].first, pairs[i].second, work.local());
+    });
   });
   work.addTo(work_);
   frameSamples_.endRound();
@@ -134,7 +139,7 @@ void Refiner::linkChildren(const std::vector<uint32_t>& childStart, WorkPerThrea
   std::vector<uint32_t> refinedLinks;
   for (size_t j = 0; j < pending_.size(); ++j)
     if (plans_[j].element != kNoElement) refinedLinks.push_back(uint32_t(j));
-  parallelFor(refinedLinks.size(), [&](size_t r) {
+  const auto linkChildrenOf = [&](size_t r) {
     const size_t j = refinedLinks[r];
     const Link& parent = state_.links[pending_[j]];
     const bool receiverSide = plans_[j].element == parent.receiver;
@@ -149,6 +154,9 @@ void Refiner::linkChildren(const std::vector<uint32_t>& childStart, WorkPerThrea
                           : makeLink(parent.receiver, child, work.local());
       childExists_[childStart[r] + c] = made.link.carriesAnything();
     }
+  };
+  frameSamples_.inBlocks(refinedLinks.size(), [&](size_t begin, size_t end) {
+    parallelFor(end - begin, [&](size_t b) { linkChildrenOf(begin + b); });
   });
 }
 

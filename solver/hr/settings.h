@@ -27,6 +27,9 @@ inline constexpr int kMaxQuadratureOrder = 16;
 // where something moves, is the largest swept eps at which space-time is no farther from the
 // reference than frame by frame at its default, on every swept scene: its links and leaves
 // answer many frames with one value, so the same eps leaves it farther.
+// The frame sample memo's default budget: over 4 times the largest the built-in scenes reach
+// (LIGHT at the defaults, 57.5 MB), for what a longer or finer solve may keep.
+inline constexpr uint64_t kDefaultMemoBudget = uint64_t(256) << 20;
 inline constexpr double kFrameByFrameEps = 0.001;
 inline constexpr double kSpaceTimeEps = 0.0005;
 
@@ -58,6 +61,10 @@ struct SolverSettings {
   // Whether links start at the top of a tree of clusters over the faces (hr/cluster_tree.h),
   // or between every pair of faces that may see each other.
   Clustering clustering = Clustering::Off;
+  // The bytes the frame sample memo (hr/frame_sample_memo.h) may hold between blocks of
+  // estimates: 0 for no memo. It changes the work (form factors and rays computed again), never
+  // the radiosities.
+  uint64_t memoBudgetBytes = kDefaultMemoBudget;
   // Space-time only: frames per window (hr/frame_windows.h), the animation solved as
   // consecutive windows of at most this many frames, each a space-time solve of its own, so
   // that memory follows the window rather than the animation. 0: the whole animation in one.
@@ -106,6 +113,7 @@ void forEachField(Visit&& visit,
   visit("time_basis", s.timeBasis...);
   visit("clustering", s.clustering...);
   visit("window_frames", s.windowFrames...);
+  visit("memo_budget", s.memoBudgetBytes...);
 }
 
 }  // namespace strad

@@ -66,11 +66,13 @@ void read(const JsonCursor& c, Clustering& x) {
 
 struct Reader {
   const JsonCursor& c;
-  // The settings named by an enum, and the window, came after the first reports, which had
-  // their defaults: the constant time basis, no clusters, the whole animation in one window.
+  // The settings named by an enum, the window and the memo's budget came after the first
+  // reports, which had their defaults: the constant time basis, no clusters, the whole
+  // animation in one window, a memo that never reached the default budget.
   template <typename V>
   void operator()(const char* key, V& value) const {
-    if (std::is_enum_v<V> || std::string_view(key) == "window_frames") {
+    const std::string_view k(key);
+    if (std::is_enum_v<V> || k == "window_frames" || k == "memo_budget") {
       if (const auto found = c.find(key)) read(*found, value);
     } else {
       read(c[key], value);
