@@ -16,8 +16,7 @@ std::unique_ptr<HierarchicalSolver> solveOneFrame(const SolveSetup& setup, int f
 Solution solveFrameByFrame(const SolveSetup& setup, const Progress& progress,
                            const SolutionObserver& observer) {
   const auto start = Clock::now();
-  Solution solution =
-      emptySolution(Mode::FrameByFrame, setup.placement(), setup.settings(Mode::FrameByFrame));
+  Solution solution = startSolution(setup, Mode::FrameByFrame);
   for (int k = 0; k < setup.frames(); ++k) {
     const FrameWindow frame{k, k + 1};
     const auto solver = solveOneFrame(setup, k, progressOfWindow(progress, frame, setup.frames()));

@@ -15,6 +15,12 @@ Progress progressOfWindow(const Progress& progress, FrameWindow window, int fram
   };
 }
 
+Solution startSolution(const SolveSetup& setup, Mode mode) {
+  Solution solution = emptySolution(mode, setup.placement(), setup.settings(mode));
+  solution.visibilityBytes = setup.visibility().bytes();
+  return solution;
+}
+
 void addWindow(Solution& solution, const HierarchicalSolver& solver, FrameWindow window) {
   solution.timing += solver.timing();
   solution.counts += solver.counts();

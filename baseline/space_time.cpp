@@ -9,7 +9,7 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
                         const SolutionObserver& observer) {
   const auto start = Clock::now();
   const SolverSettings& settings = setup.settings(Mode::SpaceTime);
-  Solution solution = emptySolution(Mode::SpaceTime, setup.placement(), settings);
+  Solution solution = startSolution(setup, Mode::SpaceTime);
   // Each window's hierarchy is freed before the next is built.
   for (const FrameWindow window : frameWindows(setup.frames(), settings.windowFrames)) {
     HierarchicalSolver solver(setup.placement(), setup.oracle(), settings, window);

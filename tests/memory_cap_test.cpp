@@ -103,6 +103,10 @@ TEST_CASE("the visibility estimate bounds what the default layout takes", "[memo
   // 20 moving quads at 3,000 frames, 48 bytes of vertices each: the estimate is not of nothing.
   CHECK(used > 20 * 3000 * 48);
   CHECK(int64_t(Visibility::estimatedBytes(scene)) >= used);
+  // What Embree counts for itself, as the reports give it: the same structures.
+  INFO("Embree's count " << visibility.bytes());
+  CHECK(visibility.bytes() > uint64_t(20 * 3000 * 48));
+  CHECK(visibility.bytes() <= Visibility::estimatedBytes(scene));
 }
 
 TEST_CASE("a solve that outgrows --max-memory exits 3 with no report", "[memory][cli]") {

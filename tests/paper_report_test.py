@@ -346,6 +346,7 @@ class PaperFromFixtures(Rendered):
         self.assertIn(row("links", "3.0 MB", "3.0 MB", "3.0 MB", "3.0 MB"), results)
         self.assertNotIn("| element slopes |", results)  # zero everywhere
         self.assertIn("| frame sample memo |", results)
+        self.assertIn("| visibility structures |", results)
         self.assertNotIn("hierarchy_bytes_by_kind", section(self.paper, 3))  # none in fixtures
 
     def test_says_how_the_runs_were_timed(self):

@@ -29,6 +29,7 @@ EmbreeDevice::EmbreeDevice() {
                         std::to_string(int(rtcGetDeviceError(nullptr))) +
                         "): not enough memory or threads");
   rtcSetDeviceErrorFunction(device_, &EmbreeDevice::record, this);
+  rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeDevice::count, this);
 }
 
 EmbreeDevice::~EmbreeDevice() {
@@ -46,6 +47,13 @@ void EmbreeDevice::record(void* self, RTCError code, const char* message) {
   if (!device->first_.empty()) return;
   device->firstCode_ = code;
   device->first_ = describe(code, message);
+}
+
+bool EmbreeDevice::count(void* self, ssize_t bytes, bool) {
+  // Called from Embree's build threads: allocations positive, releases negative. Every
+  // allocation is allowed; the memory cap is checked on estimates before building.
+  static_cast<EmbreeDevice*>(self)->bytes_ += int64_t(bytes);
+  return true;
 }
 
 void EmbreeDevice::throwIfError() {

@@ -5,6 +5,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <mutex>
@@ -41,14 +42,19 @@ class EmbreeDevice {
   // calls std::terminate releasing what a build cut short by a failed allocation left behind
   // (seen under `ulimit -v`), and the run is ending anyway.
   bool failed() const;
+  // The bytes Embree holds for this device now (its memory monitor's count: the BVHs, the
+  // geometry's buffers and the builders' scratch while they run).
+  uint64_t bytes() const { return uint64_t(std::max<int64_t>(0, bytes_.load())); }
 
  private:
   static void record(void* self, RTCError code, const char* message);
+  static bool count(void* self, ssize_t bytes, bool post);
 
   RTCDevice device_ = nullptr;
   mutable std::mutex mutex_;
   RTCError firstCode_ = RTC_ERROR_NONE;
   std::string first_;
+  std::atomic<int64_t> bytes_ = 0;
 };
 
 // A quad geometry over `faces`, primitive i being faces[i] (a triangle is a quad whose last

@@ -204,6 +204,10 @@ uint64_t Visibility::estimatedBytes(const Scene& scene) {
 
 Visibility::~Visibility() = default;
 
+uint64_t Visibility::bytes() const {
+  return impl_->device.bytes();
+}
+
 bool Visibility::occluded(const Segment& segment, int frame) const {
   impl_->checkFrame(frame);
   RayFields fields;

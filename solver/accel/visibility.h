@@ -46,6 +46,8 @@ class Visibility {
   int traceOccluded(std::span<const Segment> segments, int frame, std::span<bool> occluded) const;
 
   const Placement& placement() const { return *placement_; }
+  // The bytes Embree holds for these structures (EmbreeDevice::bytes).
+  uint64_t bytes() const;
 
  private:
   const Placement* placement_;

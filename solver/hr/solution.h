@@ -109,6 +109,9 @@ struct Solution {
   // The peak bytes of the per-frame estimates kept between refinement rounds
   // (hr/frame_sample_memo.h): time saved for memory, beside the hierarchy's. 0 frame by frame.
   uint64_t sampleMemoBytes = 0;
+  // What Embree holds for the visibility structures over every frame, which both modes share
+  // (Visibility::bytes); 0 in a report from before it was recorded.
+  uint64_t visibilityBytes = 0;
   uint64_t peakRssBytes = 0;
   std::string peakRssSource;  // where peakRssBytes was read (PeakRss::source)
   // Whether every solve converged before the iteration cap, and the largest last change

@@ -132,7 +132,8 @@ nlohmann::json memoryToJson(const Solution& solution) {
           {"peak_rss_source", solution.peakRssSource},
           {"hierarchy_bytes", solution.hierarchyBytes},
           {"hierarchy_bytes_by_kind", byKind},
-          {"sample_memo_bytes", solution.sampleMemoBytes}};
+          {"sample_memo_bytes", solution.sampleMemoBytes},
+          {"visibility_bytes", solution.visibilityBytes}};
 }
 
 nlohmann::json timingToJson(const Solution& solution) {
@@ -240,6 +241,8 @@ void readMemory(const JsonCursor& c, Solution& solution) {
   solution.hierarchyBytes = c["hierarchy_bytes"].count();
   // Reports before the memo have none.
   if (const auto memo = c.find("sample_memo_bytes")) solution.sampleMemoBytes = memo->count();
+  if (const auto visibility = c.find("visibility_bytes"))
+    solution.visibilityBytes = visibility->count();
   // Nor of the kinds, before they were recorded; when given, they add up to hierarchy_bytes.
   if (const auto kinds = c.find("hierarchy_bytes_by_kind")) {
     forEachField([&](const char* key, uint64_t& bytes) { bytes = (*kinds)[key].count(); },

@@ -106,7 +106,8 @@ BY_KIND_NOTE = (
     "\nThe solver's bytes by kind, when they peaked (`memory.hierarchy_bytes_by_kind`; frame by "
     "frame: at its costliest frame), and the frame estimates space-time keeps between "
     "refinement rounds beside them (`memory.sample_memo_bytes`). Solve scratch is GMRES's "
-    "vectors while it runs.\n\n")
+    "vectors while it runs. The visibility structures are what Embree counts for the BVHs over "
+    "every frame, which both modes share (`memory.visibility_bytes`).\n\n")
 
 
 def memory_by_kind(benches):
@@ -118,8 +119,10 @@ def memory_by_kind(benches):
                for scene, _ in benches for mode in MODES]
     rows = [[key.replace("_", " ")] + [megabytes(k[key]) for k in kinds]
             for key in sorted(kinds[0]) if any(k[key] for k in kinds)]
-    rows.append(["frame sample memo"] + [megabytes(r[mode]["memory"].get("sample_memo_bytes", 0))
-                                         for _, r in benches for mode in MODES])
+    for name, key in (("frame sample memo", "sample_memo_bytes"),
+                      ("visibility structures", "visibility_bytes")):
+        rows.append([name] + [megabytes(r[mode]["memory"].get(key, 0))
+                              for _, r in benches for mode in MODES])
     return BY_KIND_NOTE + table(["kind"] + columns, rows)
 
 
