@@ -6,8 +6,8 @@ namespace strad {
 
 namespace {
 
-// Estimates per block under a budget: the samples of one block in flight are what the memo may
-// hold beyond it, and a block is large enough that its wait at the end is small.
+// Estimates per block where the memo is used: the samples of one block in flight are what it may
+// hold beyond its budget, and a block is large enough that the wait at its end is small.
 constexpr size_t kBlock = 4096;
 
 }  // namespace

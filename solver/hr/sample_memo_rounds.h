@@ -19,8 +19,8 @@ class SampleMemoRounds {
 
   // The memo estimates use, sized for the worker threads now; none in a one-frame window.
   FrameSampleMemo* forRound();
-  // Runs body(begin, end) over [0, n) in blocks, each followed by the memo's endBlock(): the
-  // whole range in one where the memo is unused, so that nothing waits.
+  // Runs body(begin, end) over [0, n) in blocks, each but the last (endRound's) followed by the
+  // memo's endBlock(): the whole range in one where the memo is unused, so that nothing waits.
   void inBlocks(size_t n, const std::function<void(size_t, size_t)>& body);
   // Ends a round of estimates: what its links will resample is kept for the next.
   void endRound();
@@ -30,7 +30,7 @@ class SampleMemoRounds {
 
  private:
   // Whether estimates keep their frame samples for the next round: where the window has more
-  // than one frame.
+  // than one frame and the budget is not 0.
   bool keepsFrameSamples() const;
 
   void notePeak();
