@@ -38,9 +38,9 @@ case $what in
 bench 2
 direct_only 4
 doubling 6
-length 6
+length 4
 lifetimes 2
-long_actor 4
+long_actor 3
 movie 2
 paper 1
 reference 4
@@ -55,8 +55,8 @@ windows_run 4"
       job_counts "$work/dry-run.txt" >"$work/counts.txt"
     }
     # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
-    # 2 time bases) sweep solves; 2 x 3 doubling runs; ACTOR at 4 lengths, solved whole at 3 and
-    # in windows at 3; 2 scenes x 2 variants in windows against the reference.
+    # 2 time bases) sweep solves; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at 2 and
+    # in windows at 2; 2 scenes x 2 variants in windows against the reference.
     dry_run
     expect_counts "$work/counts.txt" "$(main_job_counts 40)"
     # The full profile: 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and

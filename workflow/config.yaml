@@ -116,6 +116,6 @@ main_job:
   # one hierarchy fits comfortably, and in windows of `window_frames` (docs/formulation.md,
   # section 10).
   lengths:
-    whole: [75, 300, 750]
-    windows: [300, 750, 3000]
+    whole: [75, 300]
+    windows: [300, 3000]
     window_frames: 150
