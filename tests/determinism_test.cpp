@@ -70,3 +70,14 @@ TEST_CASE("space-time under the linear time basis, the report is the same at 1, 
   CHECK(one["settings"]["time_basis"] == "linear");
   CHECK(one["counts"]["time_splits"].get<double>() > 0);
 }
+
+TEST_CASE("space-time in windows under a memo budget, the report is the same at 1, 2 and 8 threads",
+          "[determinism][cli]") {
+  // Windows of 7 frames (a seam in the shadow) and a budget smaller than the memo's unbounded
+  // peak here: which samples are kept does not depend on the threads either.
+  const json one = checkSameAtAnyThreadCount("--mode spacetime --window-frames 7 --memo-budget 8K");
+  CHECK(one["settings"]["window_frames"] == 7);
+  CHECK(one["settings"]["memo_budget"] == 8192);
+  CHECK(one["counts"]["reused_samples"].get<double>() > 0);
+  CHECK(one["memory"]["sample_memo_bytes"].get<double>() <= 8192);
+}
