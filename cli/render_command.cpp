@@ -278,9 +278,9 @@ int runRenderCommand(const Arguments& arguments) {
     sink = std::make_unique<Mp4Movie>(movie, imageWidth, render.height, ms);
   const ThreadLimit threads(settings.threads);
   const SolveSetup setup(scene, settings);
+  const bool solvesSpaceTime = sideBySide || mode == Mode::SpaceTime;
   // Windows are solved in order, and each renders its own frames.
-  if (!movie.empty() && (sideBySide || mode == Mode::SpaceTime) &&
-      setup.settings(Mode::SpaceTime).windowFrames != 0 &&
+  if (!movie.empty() && solvesSpaceTime && setup.settings(Mode::SpaceTime).windowFrames != 0 &&
       !std::is_sorted(frames.begin(), frames.end()))
     throw InputError("--frame",
                      "a movie of a space-time solve in windows shows its frames in "
@@ -303,7 +303,7 @@ int runRenderCommand(const Arguments& arguments) {
       sink->add(frame, toneMap(image, exposure));
     }
   };
-  if (sideBySide || mode == Mode::SpaceTime)
+  if (solvesSpaceTime)
     solveSpaceTime(setup, {}, [&](const HierarchicalSolver& solver, FrameWindow window) {
       renderFrames(&solver, window);
     });

@@ -64,6 +64,7 @@ TEST_CASE("frame sample memo: a budget holds the smallest keys of each block whi
   memo.endBlock();
   CHECK(memo.bytes() == 5 * entry);
   keepFrames(3, {0});  // no room left
+  memo.endBlock();
   memo.nextRound();
   CHECK(memo.bytes() == 5 * entry);
   CHECK(memo.find({1, 0, 2}) != nullptr);
@@ -74,9 +75,11 @@ TEST_CASE("frame sample memo: a budget holds the smallest keys of each block whi
   CHECK(memo.find({3, 0, 0}) == nullptr);
   // The round before's five fill the budget: this round keeps nothing, the next all it can.
   keepFrames(4, {0});
+  memo.endBlock();
   memo.nextRound();
   CHECK(memo.bytes() == 0);
   keepFrames(4, {0});
+  memo.endBlock();
   memo.nextRound();
   CHECK(memo.bytes() == entry);
 }
@@ -112,6 +115,7 @@ struct MemoCase {
     FrameSampleMemo memo;
     memo.forWorkers();
     estimate(h, receiver, sender, &memo);
+    memo.endBlock();
     memo.nextRound();
     const uint32_t first = h.splitInTime(receiver);
     uint64_t reused = 0;

@@ -53,7 +53,6 @@ void FrameSampleMemo::endBlock() {
 }
 
 void FrameSampleMemo::nextRound() {
-  endBlock();
   // Blocks may keep the same key twice; each is sorted, so a stable merge of them is sorted.
   std::stable_sort(kept_.begin(), kept_.end(), byKey);
   kept_.erase(std::unique(kept_.begin(), kept_.end(), sameKey), kept_.end());

@@ -52,8 +52,8 @@ class FrameSampleMemo {
   // Ends a block of estimates, serially: the samples its estimates set aside join this round's,
   // those of the smallest keys first while the budget allows, and the rest are dropped.
   void endBlock();
-  // Ends a round (and its last block): what it kept is what find() sees in the next, and the
-  // rest is dropped.
+  // Ends a round, after its last endBlock(): what it kept is what find() sees in the next, and
+  // the rest (a block not ended) is dropped.
   void nextRound();
   void clear();
   // The entries held, the round before's and those kept in this one, times sizeof(Entry): the
