@@ -99,6 +99,10 @@ main_job:
   doubling_scenes: [actor, actor-150]
   doubling_runs: 3
   threads: 2            # timed alone: these jobs take every core of a 2-core machine
+  # The jobs whose time is no result (the renders, the movies, the link lifetimes): one thread
+  # each, two side by side on 2 cores, which frame by frame's solves fill better than one
+  # solve on two threads (ACTOR at eps 0.001: 95 s on one thread, 59 s on two).
+  untimed_threads: 1
   # As the paper compares them: both modes at one eps, frame by frame's default, though
   # space-time's own default is finer (the sweeps compare them at equal error and report
   # each mode's default run).
