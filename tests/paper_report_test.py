@@ -99,7 +99,8 @@ class PaperFromFixtures(Rendered):
 
     def test_equal_error_speedups_quote_the_sweep(self):
         trade = section(self.paper, 1)
-        for entry in fixture("sweeps/actor-sweep.json")["equal_error_speedup"]:
+        sweep = fixture("sweeps/actor-sweep.json")
+        for entry, work in zip(sweep["equal_error_speedup"], sweep["equal_work_speedup"]):
             error = percent(entry["error"])
             if entry["level"] == "static default":
                 error += " (frame by frame's default)"
@@ -107,10 +108,20 @@ class PaperFromFixtures(Rendered):
                 self.assertRow(trade, "ACTOR", error, seconds(entry["static_s"]),
                                "%s (`%s`)" % (seconds(entry["spacetime_s"]),
                                               entry["spacetime_oracle"]),
-                               "**%.2fx**" % entry["speedup"])
+                               "**%.2fx**" % entry["speedup"],
+                               "**%.2fx** (`%s`)" % (work["speedup"], work["spacetime_oracle"]))
             else:
                 self.assertRow(trade, "ACTOR", error, seconds(entry["static_s"]), "not reached",
-                               "at least %.1fx" % entry["speedup_at_least"])
+                               "at least %.1fx" % entry["speedup_at_least"],
+                               "at least %.1fx (`%s`)" % (work["speedup_at_least"],
+                                                          work["spacetime_oracle"]))
+
+    def test_measured_over_modelled_time_per_mode(self):
+        # The fixture's static runs did 0.8 of their time in modelled work, its space-time
+        # runs 1.25: measured over modelled, 1.25 and 0.8 in every run.
+        self.assertIn("measured over modelled time, per mode over this run's solves: "
+                      "frame by frame 1.25 (1.25 to 1.25, 2 solves); "
+                      "space-time 0.80 (0.80 to 0.80, 4 solves).", section(self.paper, 1))
 
     def test_defaults_and_reference(self):
         sweep = fixture("sweeps/actor-sweep.json")
@@ -143,6 +154,7 @@ class PaperFromFixtures(Rendered):
             s = r["settings"]
             self.assertRow(trade, "ACTOR", r["mode"], "eps %g, min area %g, %s" % (
                 s["eps"], s["min_area"], s["oracle"]), seconds(r["timing"]["total_s"]),
+                seconds(r["work"]["modelled_s"]),
                 percent(r["error"]["max_rel_rms"]), percent(r["smooth_error"]["max_rel_rms"]),
                 percent(r["flicker"]), jump(r), "{:,}".format(r["counts"]["elements"]),
                 "yes" if i in pooled[r["mode"]] else "")

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "solver/analysis/work_model.h"
 #include "solver/report/reference_report.h"
 #include "solver/scene/placement.h"
 #include "tests/sample_report.h"
@@ -159,6 +160,33 @@ TEST_CASE("each space-time oracle's equal-error speedup is read off its own fron
   CHECK_FALSE(byOracle["a"][1].contains("spacetime_oracle"));
 }
 
+TEST_CASE("the equal-work speedup is read off fronts of modelled work, not of time",
+          "[reference-report]") {
+  const Scene scene = test::analyticScene("blocker-passing");
+  // Times as above, 4x at every error; form factors (the runs' only work) make static's work
+  // 2e5 / e samples and space-time's 2.5e4 / e: 8x.
+  std::vector<SweepRun> runs = {
+      run(Mode::FrameByFrame, 0.001, 20, 0.1), run(Mode::FrameByFrame, 0.0005, 40, 0.05),
+      run(Mode::SpaceTime, 0.001, 5, 0.1), run(Mode::SpaceTime, 0.0005, 10, 0.05)};
+  const uint64_t samples[] = {2000000, 4000000, 250000, 500000};
+  for (size_t i = 0; i < runs.size(); ++i) {
+    runs[i].solution.counts.rays = 0;
+    runs[i].solution.counts.formFactors = samples[i];
+  }
+  const nlohmann::json reference = referenceSummaryToJson(handMadeReference(scene), "ref.json");
+  const nlohmann::json sweep =
+      makeSweepReport(runs, reference, {0.07}, scene, test::sampleContext());
+  const nlohmann::json& work = sweep["equal_work_speedup"];
+  REQUIRE(work.size() == 2);  // the static default run's 10 % and 7 %
+  CHECK(work[0]["error"] == 0.1);
+  CHECK(work[0]["static_s"].get<double>() == Approx(2e6 * kUnitCosts.formFactor_s));
+  for (const nlohmann::json& level : work) CHECK(level["speedup"].get<double>() == Approx(8));
+  for (const nlohmann::json& level : sweep["equal_error_speedup"])
+    CHECK(level["speedup"].get<double>() == Approx(4));
+  CHECK(sweep["runs"][2]["work"]["modelled_s"].get<double>() ==
+        Approx(2.5e5 * kUnitCosts.formFactor_s));
+}
+
 TEST_CASE("the reference's error is recovered from a synthetic convergence study",
           "[reference-report]") {
   // Errors e f^p and e f^2p, independent of the reference's e: the differences are their
@@ -209,6 +237,27 @@ TEST_CASE("strad compare of sweeps: exit 1 when a speedup drops or an error grow
   const test::Run work = compare(moreWork, " --machine-independent");
   CHECK(work.exitCode == 1);
   CHECK(work.out.find("counts.rays") != std::string::npos);
+  // The equal-work speedup is a machine's figure no more: a drop beyond the limit regresses
+  // machine-independently. Each run's form factors follow its time here, so the work's fronts
+  // bracket what the times' do; then space-time's runs do 10x the form factors.
+  const auto workSweep = [&](uint64_t spacetimeFactor) {
+    std::vector<SweepRun> runs = {
+        run(Mode::FrameByFrame, 0.001, 20, 0.1), run(Mode::FrameByFrame, 0.0005, 40, 0.05),
+        run(Mode::SpaceTime, 0.001, 5, 0.1), run(Mode::SpaceTime, 0.0005, 12.5, 0.04)};
+    for (SweepRun& r : runs)
+      r.solution.counts.formFactors = uint64_t(r.solution.timing.total_s * 1e4) *
+                                      (r.solution.mode == Mode::SpaceTime ? spacetimeFactor : 1);
+    return makeSweepReport(runs, reference, {0.05}, scene, test::sampleContext());
+  };
+  writeReport(workSweep(1), base.string());
+  CHECK(compare(workSweep(1), " --machine-independent").exitCode == 0);
+  const test::Run workSpeedup = compare(workSweep(10), " --machine-independent");
+  CHECK(workSpeedup.exitCode == 1);
+  const size_t line = workSpeedup.out.find("work speedup at static default");
+  REQUIRE(line != std::string::npos);
+  CHECK(workSpeedup.out.substr(line, workSpeedup.out.find('\n', line) - line).find("REGRESSION") !=
+        std::string::npos);
+  writeReport(sweepWith(5, 0.1), base.string());
   // The static default run's error 5 % larger at the same settings.
   CHECK(compare(sweepWith(5, 0.105)).exitCode == 1);
   CHECK(compare(sweepWith(5, 0.105), " --max-run-error-growth 1.1").exitCode == 0);

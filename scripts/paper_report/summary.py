@@ -31,11 +31,14 @@ def sweep_lines(sweeps):
     lines = ["Equal-error speedups against converged references (paper, at its own accuracy: "
              "ACTOR %gx, LIGHT %gx):" % (ACTOR["speedup"], LIGHT["speedup"])]
     for r in sweeps:
-        for entry in r["equal_error_speedup"]:
+        work = r.get("equal_work_speedup", [])
+        for i, entry in enumerate(r["equal_error_speedup"]):
             lines.append("%-8s at %5.1f %% error%s: %s" % (
                 r["scene"], 100 * entry["error"],
                 " (frame by frame's default)" if entry["level"] == "static default" else "",
                 speedup_text(entry)))
+            if i < len(work):
+                lines.append("%-8s   in modelled work: %s" % ("", speedup_text(work[i])))
         lines.append("%-8s reference self-error %.1f %%" % (
             r["scene"], 100 * r["reference"]["self_error"]))
     return lines

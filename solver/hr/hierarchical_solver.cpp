@@ -102,6 +102,7 @@ Counts HierarchicalSolver::counts() const {
   c.elements = state_.hierarchy.size();
   c.links = state_.links.size();
   c.iterations = linearSolve_.iterations();
+  c.gatheredLinks = linearSolve_.gatheredLinks();
   c.refinePasses = passes_;
   const Hierarchy& h = state_.hierarchy;
   c.clusters = h.clusters().size();

@@ -237,6 +237,7 @@ double LinearSolve::jacobiStep(bool emit) {
   const double change = pushPull(emit);
   timing_.pushPull_s += secondsSince(phase);
   ++iterations_;
+  gatheredLinks_ += state_.links.size();
   return change;
 }
 

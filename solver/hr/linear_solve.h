@@ -44,6 +44,9 @@ class LinearSolve {
   bool withinTolerance(double change, double largest) const;
 
   uint64_t iterations() const { return iterations_; }
+  // Links gathered over, summed over the steps: the work of gather (and of push-pull, which
+  // follows the links' receivers).
+  uint64_t gatheredLinks() const { return gatheredLinks_; }
   // Accounted bytes of gather's sums.
   uint64_t bytes() const {
     return (gatherSums_.size() + gatherSlopes_.size()) * sizeof(glm::dvec3);
@@ -78,6 +81,7 @@ class LinearSolve {
   std::vector<uint32_t> slopedLeaves_;    // those of more than one frame, under the linear basis
   std::vector<RadiosityLine> rootDown_;   // per face, what its clusters pass it in push-pull
   uint64_t iterations_ = 0;
+  uint64_t gatheredLinks_ = 0;
 };
 
 }  // namespace strad

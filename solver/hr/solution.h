@@ -65,6 +65,7 @@ struct Counts {
   uint64_t clearShafts = 0;    // visibility estimates no ray was needed for: nothing in the shaft
   uint64_t reusedSamples = 0;  // frame estimates the round before had made (hr/frame_sample_memo.h)
   uint64_t iterations = 0;     // steps of gather and push-pull (GMRES applies one a product)
+  uint64_t gatheredLinks = 0;  // links gathered over, summed over the steps
   uint64_t refinePasses = 0;   // passes of refinement, each followed by solving
   uint64_t clusters = 0;       // elements of the cluster tree (hr/cluster_tree.h)
   uint64_t clusterLinks = 0;   // links with a cluster at one end or both, at the end
@@ -85,6 +86,7 @@ void forEachField(Visit&& visit,
   visit("clear_shafts", c.clearShafts...);
   visit("reused_samples", c.reusedSamples...);
   visit("iterations", c.iterations...);
+  visit("gathered_links", c.gatheredLinks...);
   visit("refine_passes", c.refinePasses...);
   visit("clusters", c.clusters...);
   visit("cluster_links", c.clusterLinks...);

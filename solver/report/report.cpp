@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/analysis/work_model.h"
 #include "solver/report/schema.h"
 #include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
@@ -45,6 +46,7 @@ nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
                       {"timing", timingToJson(solution)},
                       {"memory", memoryToJson(solution)},
                       {"counts", solution.counts},
+                      {"work", workToJson(solution.counts)},
                       {"converged", solution.converged},
                       {"precision_limited", solution.precisionLimited},
                       {"last_change", solution.lastChange},
@@ -110,6 +112,9 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
       {"spacetime", solutionToJson(spacetimeSolution, scene)},
       {"comparison",
        {{"speedup", ratioOrZero(staticSolution.timing.total_s, spacetimeSolution.timing.total_s)},
+        // The same ratio of modelled work, which the machine's load does not move.
+        {"work_speedup", ratioOrZero(modelledWork(staticSolution.counts).total_s(),
+                                     modelledWork(spacetimeSolution.counts).total_s())},
         // The two modes' settings differ only where a mode has its own default (eps).
         {"same_settings", staticSolution.settings.eps == spacetimeSolution.settings.eps},
         {"memory_ratio",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <type_traits>
 
+#include "solver/analysis/work_model.h"
 #include "solver/hr/oracle.h"
 #include "solver/util/format.h"
 
@@ -142,6 +143,14 @@ nlohmann::json timingToJson(const Solution& solution) {
   return j;
 }
 
+nlohmann::json workToJson(const Counts& counts) {
+  const ModelledWork work = modelledWork(counts);
+  return {{"modelled_s", work.total_s()},
+          {"rays_s", work.rays_s},
+          {"form_factors_s", work.formFactors_s},
+          {"gather_s", work.gather_s}};
+}
+
 SolverSettings readSettings(const JsonCursor& c) {
   SolverSettings settings;
   forEachField(Reader{c}, settings);
@@ -199,12 +208,12 @@ PhaseTimes readTiming(const JsonCursor& c) {
 Counts readCounts(const JsonCursor& c) {
   Counts counts;
   // overlay_splits, reused_samples and the clusters' counts came after the first reports: one
-  // without them made none.
+  // without them made none. gathered_links came later still: one without it counted none.
   forEachField(
       [&c](const char* key, uint64_t& value) {
         const std::string_view k(key);
         const bool later = k == "overlay_splits" || k == "reused_samples" || k == "clusters" ||
-                           k == "cluster_links";
+                           k == "cluster_links" || k == "gathered_links";
         if (!later || c.find(key)) read(c[key], value);
       },
       counts);

@@ -9,9 +9,10 @@ namespace strad {
 
 namespace {
 
-std::string levelLabel(const SweepLevel& level) {
-  return level.level == "static default" ? std::string("speedup at static default")
-                                         : "speedup at " + formatNumber(level.speedup.error);
+// `what` names the levels' cost: "speedup" (in time) or "work speedup" (in modelled work).
+std::string levelLabel(const SweepLevel& level, const std::string& what) {
+  return level.level == "static default" ? what + " at static default"
+                                         : what + " at " + formatNumber(level.speedup.error);
 }
 
 // Returns how many of BASE's runs NEW has.
@@ -44,25 +45,30 @@ size_t compareRuns(const SweepReport& base, const SweepReport& current,
   return matched;
 }
 
-void compareLevels(const SweepReport& base, const SweepReport& current,
-                   const ComparisonLimits& limits, Comparison& comparison) {
-  for (const SweepLevel& level : base.levels) {
+// The levels of `what` ("speedup" in time, "work speedup" in modelled work): a drop beyond
+// the limit regresses, for a time only where the machines compare (a modelled work is the
+// same on any machine).
+void compareLevels(const std::vector<SweepLevel>& base, const std::vector<SweepLevel>& current,
+                   const std::string& what, const ComparisonLimits& limits,
+                   Comparison& comparison) {
+  const bool judged = what != "speedup" || !limits.machineIndependent;
+  for (const SweepLevel& level : base) {
     const SweepLevel* now = nullptr;
-    for (const SweepLevel& candidate : current.levels)
-      if (levelLabel(candidate) == levelLabel(level)) now = &candidate;
+    for (const SweepLevel& candidate : current)
+      if (levelLabel(candidate, what) == levelLabel(level, what)) now = &candidate;
     const auto b = level.speedup.speedup();
     if (!now) {
-      comparison.notes.push_back("NEW has no " + levelLabel(level));
+      comparison.notes.push_back("NEW has no " + levelLabel(level, what));
       continue;
     }
     const auto c = now->speedup.speedup();
     if (b && !c) {
-      comparison.notes.push_back(levelLabel(level) + ": NEW's fronts do not both reach " +
+      comparison.notes.push_back(levelLabel(level, what) + ": NEW's fronts do not both reach " +
                                  formatNumber(now->speedup.error));
       continue;
     }
-    ComparisonRow row{levelLabel(level), b, c, "", false};
-    if (b && c && !limits.machineIndependent) {
+    ComparisonRow row{levelLabel(level, what), b, c, "", false};
+    if (b && c && judged) {
       row.limit = ">= base / " + formatNumber(limits.maxSpeedupDrop);
       row.regressed = *c < *b / limits.maxSpeedupDrop;
     }
@@ -100,7 +106,8 @@ Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
   Comparison comparison;
   noteReferenceConvergence("BASE", b, comparison);
   noteReferenceConvergence("NEW", c, comparison);
-  compareLevels(b, c, limits, comparison);
+  compareLevels(b.levels, c.levels, "speedup", limits, comparison);
+  compareLevels(b.workLevels, c.workLevels, "work speedup", limits, comparison);
   if (compareRuns(b, c, limits, comparison) == 0)
     at["runs"].fail("has none of BASE's runs (mode and settings): nothing to compare");
   return comparison;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "solver/analysis/work_model.h"
 #include "solver/report/schema.h"
 #include "solver/scene/placement.h"
 #include "solver/util/format.h"
@@ -16,12 +17,14 @@ using nlohmann::json;
 constexpr const char* kStaticDefault = "static default";
 
 std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, Mode mode,
-                                 const std::string& oracle = "") {
+                                 const std::string& oracle = "", TradeCost cost = TradeCost::Time) {
   std::vector<TradePoint> points;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Solution& s = runs[i].solution;
+    const double seconds =
+        cost == TradeCost::Time ? s.timing.total_s : modelledWork(s.counts).total_s();
     if (s.mode == mode && (oracle.empty() || refinementVariant(s.settings) == oracle))
-      points.push_back({s.timing.total_s, runs[i].accuracy.error.max, i});
+      points.push_back({seconds, runs[i].accuracy.error.max, i});
   }
   return points;
 }
@@ -97,6 +100,7 @@ json sweepRunToJson(const SweepRun& run) {
             {"timing", timingToJson(s)},
             {"memory", memoryToJson(s)},
             {"counts", s.counts},
+            {"work", workToJson(s.counts)},
             {"error", run.accuracy.error},
             {"smooth_error", run.accuracy.smoothError},
             {"flicker", run.accuracy.flicker}};
@@ -133,6 +137,22 @@ std::optional<double> readOptional(const JsonCursor& c, std::string_view key) {
   return std::nullopt;
 }
 
+std::vector<SweepLevel> readLevels(const JsonCursor& c) {
+  std::vector<SweepLevel> levels;
+  for (const JsonCursor& entry : c.elements()) {
+    SweepLevel level;
+    level.level = entry["level"].string();
+    level.speedup.error = readNonNegative(entry["error"]);
+    level.speedup.baselineSeconds = readOptional(entry, "static_s");
+    level.speedup.candidateSeconds = readOptional(entry, "spacetime_s");
+    level.speedup.baselineAtMost = readOptional(entry, "static_at_most_s");
+    level.speedup.candidateAtMost = readOptional(entry, "spacetime_at_most_s");
+    if (const auto oracle = entry.find("spacetime_oracle")) level.oracle = oracle->string();
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
 }  // namespace
 
 std::string resultSettingsKey(const SolverSettings& settings) {
@@ -162,8 +182,9 @@ std::string runLabel(const Solution& solution) {
 
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
                                          const std::vector<double>& givenLevels, const Scene& scene,
-                                         const std::string& oracle) {
-  const std::vector<TradePoint> staticFront = paretoFront(pointsOf(runs, Mode::FrameByFrame));
+                                         const std::string& oracle, TradeCost cost) {
+  const std::vector<TradePoint> staticFront =
+      paretoFront(pointsOf(runs, Mode::FrameByFrame, "", cost));
   std::vector<std::string> oracles;
   if (!oracle.empty())
     oracles.push_back(oracle);
@@ -171,7 +192,7 @@ std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
     for (const std::string& each : oraclesOf(runs, Mode::SpaceTime)) oracles.push_back(each);
   std::vector<std::vector<TradePoint>> spacetimeFronts;
   for (const std::string& each : oracles)
-    spacetimeFronts.push_back(paretoFront(pointsOf(runs, Mode::SpaceTime, each)));
+    spacetimeFronts.push_back(paretoFront(pointsOf(runs, Mode::SpaceTime, each, cost)));
   const auto level = [&](const char* name, double error) {
     SweepLevel l{name, equalErrorSpeedup(staticFront, spacetimeFronts, error), ""};
     if (oracles.size() > 1 && l.speedup.candidate) l.oracle = oracles[*l.speedup.candidate];
@@ -214,9 +235,11 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
   json defaults = json::object();
   for (Mode mode : kModes)
     if (const auto i = defaultRun(runs, mode, scene)) defaults[modeName(mode)] = *i;
-  json levels = json::array();
+  json levels = json::array(), workLevels = json::array();
   for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene))
     levels.push_back(levelToJson(level));
+  for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene, "", TradeCost::Work))
+    workLevels.push_back(levelToJson(level));
   // Each space-time oracle's own front against the static one, when the sweep ran several.
   json byOracle = json::object();
   const std::set<std::string> oracles = oraclesOf(runs, Mode::SpaceTime);
@@ -235,6 +258,7 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
           {"default_runs", std::move(defaults)},
           {"equal_error_speedup", std::move(levels)},
           {"equal_error_speedup_by_oracle", std::move(byOracle)},
+          {"equal_work_speedup", std::move(workLevels)},
           {"definitions",
            {{"error",
              "per reference frame, relative RMS difference of the leaf radiosity against the "
@@ -261,7 +285,16 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
              "spacetime_at_most_s), which bounds the speedup (speedup_at_least, "
              "speedup_at_most)"},
             {"equal_error_speedup_by_oracle",
-             "the same with each space-time oracle's own front, when the sweep ran several"}}},
+             "the same with each space-time oracle's own front, when the sweep ran several"},
+            {"work",
+             "a run's counts weighted by unit costs measured once (seconds of one thread): "
+             "rays_s, form_factors_s and gather_s (links gathered over, summed over the "
+             "steps), adding up to modelled_s; the same input and settings give the same "
+             "work on any machine at any load"},
+            {"equal_work_speedup",
+             "equal_error_speedup with each run's work.modelled_s in place of its "
+             "timing.total_s (static_s and spacetime_s are modelled seconds), on fronts of "
+             "modelled work against error"}}},
           {"run", runToJson(context.run)}};
 }
 
@@ -280,17 +313,8 @@ SweepReport readSweepReport(const JsonDocument& document) {
   for (const JsonCursor& run : c["runs"].elements()) sweep.runs.push_back(readRun(run, frames));
   // strad sweep solves or collects at least one run.
   if (sweep.runs.empty()) c["runs"].fail("no run: nothing to compare");
-  for (const JsonCursor& entry : c["equal_error_speedup"].elements()) {
-    SweepLevel level;
-    level.level = entry["level"].string();
-    level.speedup.error = readNonNegative(entry["error"]);
-    level.speedup.baselineSeconds = readOptional(entry, "static_s");
-    level.speedup.candidateSeconds = readOptional(entry, "spacetime_s");
-    level.speedup.baselineAtMost = readOptional(entry, "static_at_most_s");
-    level.speedup.candidateAtMost = readOptional(entry, "spacetime_at_most_s");
-    if (const auto oracle = entry.find("spacetime_oracle")) level.oracle = oracle->string();
-    sweep.levels.push_back(std::move(level));
-  }
+  sweep.levels = readLevels(c["equal_error_speedup"]);
+  if (const auto work = c.find("equal_work_speedup")) sweep.workLevels = readLevels(*work);
   return sweep;
 }
 

@@ -32,13 +32,18 @@ struct SweepLevel {
   std::string oracle;
 };
 
+// What the fronts trade against error: each run's measured timing.total_s, or its modelled
+// work (solver/analysis/work_model.h), which the machine's load does not move.
+enum class TradeCost { Time, Work };
+
 // The error levels the sweep reads the fronts at: the static default run's max_rel_rms when
 // the sweep has that run (at the defaults as `scene` resolves them), then `givenLevels`.
 // The space-time side is `oracle`'s front, or when it is empty the fastest oracle at each
 // level, each on its own front (equalErrorSpeedup over several fronts).
 std::vector<SweepLevel> equalErrorLevels(const std::vector<SweepRun>& runs,
                                          const std::vector<double>& givenLevels, const Scene& scene,
-                                         const std::string& oracle = "");
+                                         const std::string& oracle = "",
+                                         TradeCost cost = TradeCost::Time);
 
 // The "accuracy" object a solve report judged against a reference carries: "reference"
 // (referenceSummaryToJson), "error", "smooth_error", "flicker", "evaluation_s".
@@ -61,6 +66,7 @@ struct SweepReport {
   std::optional<bool> referenceConverged;
   std::vector<SweepRun> runs;
   std::vector<SweepLevel> levels;
+  std::vector<SweepLevel> workLevels;  // equal_work_speedup; none in sweeps written before it
 };
 SweepReport readSweepReport(const JsonDocument& document);
 

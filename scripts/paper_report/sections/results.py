@@ -132,14 +132,18 @@ def counts_table(benches):
     return table(["scene", "mode"] + list(COUNTS), rows)
 
 
-def timing_row(scene, mode, t):
+def timing_row(scene, mode, solution):
+    t = solution["timing"]
+    work = solution.get("work")
     return [scene.upper(), mode, "%.2f" % t["total_s"], "%.2f" % t["refine_s"],
             "%.2f" % t["visibility_s"], "%.2f" % t["form_factor_s"],
             "%.2f" % t["refine_overhead_s"] if "refine_overhead_s" in t else "n/a",
-            "%.2f" % t["gather_s"], "%.2f" % t["push_pull_s"]]
+            "%.2f" % t["gather_s"], "%.2f" % t["push_pull_s"],
+            "%.2f" % work["modelled_s"] if work else "n/a"]
 
 
 def timing_table(benches):
-    rows = [timing_row(scene, mode, r[mode]["timing"]) for scene, r in benches for mode in MODES]
+    rows = [timing_row(scene, mode, r[mode]) for scene, r in benches for mode in MODES]
     return table(["scene", "mode", "total", "refine", "of which visibility",
-                  "of which form factors", "refine overhead", "gather", "push-pull"], rows)
+                  "of which form factors", "refine overhead", "gather", "push-pull",
+                  "modelled work (one thread)"], rows)

@@ -59,6 +59,7 @@ def section_trade(sweeps, figures, reports):
     out.append("### Equal-error speedups\n\n")
     out.append(speedups_table(sweeps))
     out.append(NOT_REACHED)
+    out.append(MODELLED_WORK % model_fit(sweeps))
     out.append("### Each mode at its defaults, and the reference\n\n")
     out.append(defaults_table(sweeps))
     out.append(references_table(sweeps))
@@ -70,21 +71,48 @@ def section_trade(sweeps, figures, reports):
     return out
 
 
-def speedup_row(scene, entry):
+MODELLED_WORK = (
+    "The speedup in modelled work reads the same fronts with each run's modelled work in "
+    "place of its time: its counts of shadow rays, form factors and links gathered over, "
+    "weighted by unit costs that `strad_micro` measured once (BM_UnitCosts, "
+    "solver/analysis/work_model.h). The same input and settings give the same work on any "
+    "machine at any load, so these ratios do not move from run to run; measured over "
+    "modelled time, per mode over this run's solves: %s.\n\n")
+
+
+def speedup_row(scene, entry, work):
     label = ("%s (frame by frame's default)" % percent(entry["error"])
              if entry["level"] == "static default" else percent(entry["error"]))
     return [scene.upper(), label,
             seconds(entry["static_s"]) if "static_s" in entry else "not reached",
             seconds(entry["spacetime_s"]) + oracle_of(entry)
             if "spacetime_s" in entry else "not reached",
-            speedup_cell(entry), "%.2fx" % PAPER[scene]["speedup"]]
+            speedup_cell(entry), speedup_cell(work) + oracle_of(work) if work else "n/a",
+            "%.2fx" % PAPER[scene]["speedup"]]
 
 
 def speedups_table(sweeps):
-    rows = [speedup_row(scene, entry)
-            for scene, sweep in sweeps for entry in sweep["equal_error_speedup"]]
+    rows = []
+    for scene, sweep in sweeps:
+        work = sweep.get("equal_work_speedup", [])
+        for i, entry in enumerate(sweep["equal_error_speedup"]):
+            rows.append(speedup_row(scene, entry, work[i] if i < len(work) else None))
     return table(["scene", "error", "frame by frame", "space-time", "speedup",
-                  "paper's speedup"], rows)
+                  "speedup in modelled work", "paper's speedup"], rows)
+
+
+def model_fit(sweeps):
+    """Per mode, the median and range of measured over modelled time over the sweeps' runs
+    that did work enough to time (a tenth of a second)."""
+    parts = []
+    for mode in ("static", "spacetime"):
+        ratios = sorted(r["timing"]["total_s"] / r["work"]["modelled_s"]
+                        for _, sweep in sweeps for r in sweep["runs"]
+                        if r["mode"] == mode and r.get("work", {}).get("modelled_s", 0) > 0.1)
+        if ratios:
+            parts.append("%s %.2f (%.2f to %.2f, %d solves)" % (
+                mode_name(mode), ratios[len(ratios) // 2], ratios[0], ratios[-1], len(ratios)))
+    return "; ".join(parts) if parts else "no run reports its work"
 
 
 def defaults_table(sweeps):
@@ -144,9 +172,12 @@ def runs_table(sweeps):
         fronts = {m: set(pooled_front(sweep, m)) for m in ("static", "spacetime")}
         for i, r in enumerate(sweep["runs"]):
             rows.append([scene.upper(), r["mode"], describe_settings(r["settings"]),
-                         seconds(r["timing"]["total_s"]), percent(r["error"]["max_rel_rms"]),
+                         seconds(r["timing"]["total_s"]),
+                         seconds(r["work"]["modelled_s"]) if "work" in r else "n/a",
+                         percent(r["error"]["max_rel_rms"]),
                          percent(r["smooth_error"]["max_rel_rms"]), percent(r["flicker"]),
                          jump(r), count(r["counts"]["elements"]),
                          "yes" if i in fronts[r["mode"]] else ""])
-    return table(["scene", "mode", "settings", "time", "error, max", "smooth error, max",
+    return table(["scene", "mode", "settings", "time", "modelled work", "error, max",
+                  "smooth error, max",
                   "flicker", "temporal jump", "elements", "on the front"], rows)
