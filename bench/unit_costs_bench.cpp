@@ -1,8 +1,10 @@
 // The unit costs of the modelled work (solver/analysis/work_model.h): ACTOR solved at each
-// mode's defaults on one thread (frame 37 alone for frame by frame, the whole animation for
-// space-time), each phase's time over the counts of the work it did. The constants in
-// work_model.h are the mean of the two modes' medians.
+// mode's defaults on one thread (for frame by frame, one frame in 5, each solved alone as the
+// baseline solves it; for space-time, the whole animation), each phase's time over the counts
+// of the work it did. The constants in work_model.cpp are each mode's medians.
 #include <benchmark/benchmark.h>
+
+#include <vector>
 
 #include "bench/bench_scenes.h"
 #include "solver/hr/hierarchical_solver.h"
@@ -14,15 +16,22 @@ namespace {
 void BM_UnitCosts(benchmark::State& state, Mode mode) {
   const ThreadLimit oneThread(1);
   const SolveSetup& setup = benchScene("actor.json").setup;
-  const FrameWindow window =
-      mode == Mode::SpaceTime ? FrameWindow{0, setup.frames()} : FrameWindow{37, 38};
+  std::vector<FrameWindow> windows;
+  if (mode == Mode::SpaceTime)
+    windows.push_back({0, setup.frames()});
+  else
+    for (int k = 0; k < setup.frames(); k += 5) windows.push_back({k, k + 1});
   PhaseTimes timing;
   Counts counts;
   for (auto _ : state) {
-    HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(mode), window);
-    solver.solve();
-    timing = solver.timing();
-    counts = solver.counts();
+    timing = {};
+    counts = {};
+    for (const FrameWindow& window : windows) {
+      HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(mode), window);
+      solver.solve();
+      timing += solver.timing();
+      counts += solver.counts();
+    }
   }
   state.counters["ray_s"] = timing.visibility_s / double(counts.rays);
   state.counters["form_factor_s"] =

@@ -164,7 +164,7 @@ TEST_CASE("the equal-work speedup is read off fronts of modelled work, not of ti
           "[reference-report]") {
   const Scene scene = test::analyticScene("blocker-passing");
   // Times as above, 4x at every error; form factors (the runs' only work) make static's work
-  // 2e5 / e samples and space-time's 2.5e4 / e: 8x.
+  // 2e5 / e samples at its unit cost and space-time's 2.5e4 / e at its own.
   std::vector<SweepRun> runs = {
       run(Mode::FrameByFrame, 0.001, 20, 0.1), run(Mode::FrameByFrame, 0.0005, 40, 0.05),
       run(Mode::SpaceTime, 0.001, 5, 0.1), run(Mode::SpaceTime, 0.0005, 10, 0.05)};
@@ -173,18 +173,20 @@ TEST_CASE("the equal-work speedup is read off fronts of modelled work, not of ti
     runs[i].solution.counts.rays = 0;
     runs[i].solution.counts.formFactors = samples[i];
   }
+  const double staticSample = unitCosts(Mode::FrameByFrame).formFactor_s,
+               spacetimeSample = unitCosts(Mode::SpaceTime).formFactor_s;
   const nlohmann::json reference = referenceSummaryToJson(handMadeReference(scene), "ref.json");
   const nlohmann::json sweep =
       makeSweepReport(runs, reference, {0.07}, scene, test::sampleContext());
   const nlohmann::json& work = sweep["equal_work_speedup"];
   REQUIRE(work.size() == 2);  // the static default run's 10 % and 7 %
   CHECK(work[0]["error"] == 0.1);
-  CHECK(work[0]["static_s"].get<double>() == Approx(2e6 * kUnitCosts.formFactor_s));
-  for (const nlohmann::json& level : work) CHECK(level["speedup"].get<double>() == Approx(8));
+  CHECK(work[0]["static_s"].get<double>() == Approx(2e6 * staticSample));
+  for (const nlohmann::json& level : work)
+    CHECK(level["speedup"].get<double>() == Approx(8 * staticSample / spacetimeSample));
   for (const nlohmann::json& level : sweep["equal_error_speedup"])
     CHECK(level["speedup"].get<double>() == Approx(4));
-  CHECK(sweep["runs"][2]["work"]["modelled_s"].get<double>() ==
-        Approx(2.5e5 * kUnitCosts.formFactor_s));
+  CHECK(sweep["runs"][2]["work"]["modelled_s"].get<double>() == Approx(2.5e5 * spacetimeSample));
 }
 
 TEST_CASE("the reference's error is recovered from a synthetic convergence study",

@@ -70,6 +70,8 @@ TEST_CASE("the same input gives the same modelled work, whatever the thread coun
   CHECK(one.rays == two.rays);
   CHECK(one.formFactors == two.formFactors);
   CHECK(one.gatheredLinks == two.gatheredLinks);
-  CHECK(modelledWork(one).total_s() == modelledWork(two).total_s());
-  CHECK(modelledWork(one).total_s() > 0);
+  for (Mode mode : kModes) {
+    CHECK(modelledWork(one, mode).total_s() == modelledWork(two, mode).total_s());
+    CHECK(modelledWork(one, mode).total_s() > 0);
+  }
 }

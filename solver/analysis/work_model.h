@@ -4,11 +4,14 @@
 // survive noise, and compare solves made on different machines.
 //
 // The unit costs are strad_micro's BM_UnitCosts (bench/unit_costs_bench.cpp): each phase's time
-// in real solves of ACTOR, in both modes, over the counts of the work it did. They are constants
-// here, measured once, so that the work of a report does not depend on where it was computed;
-// docs/accuracy.md ("Modelled work") says how well they predict the measured times.
+// in real solves of ACTOR over the counts of the work it did, per mode, since a form factor
+// sample costs space-time more bookkeeping (frames to choose, a line to fit, the memo) than it
+// costs frame by frame. They are constants here, measured once, so that the work of a report
+// does not depend on where it was computed; docs/accuracy.md ("Modelled work") says how well
+// they predict the measured times.
 #pragma once
 
+#include "solver/hr/mode.h"
 #include "solver/hr/solution.h"
 
 namespace strad {
@@ -22,16 +25,19 @@ struct UnitCosts {
                               // ((gather_s + push_pull_s) / gathered_links)
 };
 
-// Measured by `strad_micro --benchmark_filter=BM_UnitCosts` (the mean of the two modes' medians
-// of 3; frame by frame 251, 3204 and 8.9 ns, space-time 197, 3151 and 10.2 ns) on the 2-core
-// AMD EPYC machine that made the committed reports, with the commit that brought them in.
-inline constexpr UnitCosts kUnitCosts{224.3e-9, 3177.8e-9, 9.56e-9};
+// Measured by `strad_micro --benchmark_filter=BM_UnitCosts` (medians of 3) on the 2-core AMD
+// EPYC machine that made the committed reports, with the commit that brought them in: at each
+// mode's defaults, the constant basis.
+UnitCosts unitCosts(Mode mode);
 
 struct ModelledWork {
   double rays_s = 0, formFactors_s = 0, gather_s = 0;
   double total_s() const { return rays_s + formFactors_s + gather_s; }
 };
 
-ModelledWork modelledWork(const Counts& counts, const UnitCosts& costs = kUnitCosts);
+ModelledWork modelledWork(const Counts& counts, const UnitCosts& costs);
+inline ModelledWork modelledWork(const Counts& counts, Mode mode) {
+  return modelledWork(counts, unitCosts(mode));
+}
 
 }  // namespace strad

@@ -46,7 +46,7 @@ nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
                       {"timing", timingToJson(solution)},
                       {"memory", memoryToJson(solution)},
                       {"counts", solution.counts},
-                      {"work", workToJson(solution.counts)},
+                      {"work", workToJson(solution.counts, solution.mode)},
                       {"converged", solution.converged},
                       {"precision_limited", solution.precisionLimited},
                       {"last_change", solution.lastChange},
@@ -113,8 +113,9 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
       {"comparison",
        {{"speedup", ratioOrZero(staticSolution.timing.total_s, spacetimeSolution.timing.total_s)},
         // The same ratio of modelled work, which the machine's load does not move.
-        {"work_speedup", ratioOrZero(modelledWork(staticSolution.counts).total_s(),
-                                     modelledWork(spacetimeSolution.counts).total_s())},
+        {"work_speedup",
+         ratioOrZero(modelledWork(staticSolution.counts, Mode::FrameByFrame).total_s(),
+                     modelledWork(spacetimeSolution.counts, Mode::SpaceTime).total_s())},
         // The two modes' settings differ only where a mode has its own default (eps).
         {"same_settings", staticSolution.settings.eps == spacetimeSolution.settings.eps},
         {"memory_ratio",

@@ -143,8 +143,8 @@ nlohmann::json timingToJson(const Solution& solution) {
   return j;
 }
 
-nlohmann::json workToJson(const Counts& counts) {
-  const ModelledWork work = modelledWork(counts);
+nlohmann::json workToJson(const Counts& counts, Mode mode) {
+  const ModelledWork work = modelledWork(counts, mode);
   return {{"modelled_s", work.total_s()},
           {"rays_s", work.rays_s},
           {"form_factors_s", work.formFactors_s},

@@ -25,9 +25,10 @@ void to_json(nlohmann::json& j, const RadiosityDifference& difference);
 nlohmann::json memoryToJson(const Solution& solution);
 // A solution's "timing": its phase times and, for a repeated solve, repeat_total_s.
 nlohmann::json timingToJson(const Solution& solution);
-// A solution's "work": its counts' modelled work (solver/analysis/work_model.h), modelled_s and
-// its terms rays_s, form_factors_s and gather_s. Derived from the counts, never read back.
-nlohmann::json workToJson(const Counts& counts);
+// A solution's "work": its counts' modelled work at `mode`'s unit costs
+// (solver/analysis/work_model.h), modelled_s and its terms rays_s, form_factors_s and gather_s.
+// Derived from the counts, never read back.
+nlohmann::json workToJson(const Counts& counts, Mode mode);
 
 // Readers: every key required, of the right type and range (times and counts >= 0, settings as
 // the command line accepts them, a known oracle, areas > 0, radiosity >= 0 at each of `frames`

@@ -22,7 +22,7 @@ std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, Mode mode,
   for (size_t i = 0; i < runs.size(); ++i) {
     const Solution& s = runs[i].solution;
     const double seconds =
-        cost == TradeCost::Time ? s.timing.total_s : modelledWork(s.counts).total_s();
+        cost == TradeCost::Time ? s.timing.total_s : modelledWork(s.counts, s.mode).total_s();
     if (s.mode == mode && (oracle.empty() || refinementVariant(s.settings) == oracle))
       points.push_back({seconds, runs[i].accuracy.error.max, i});
   }
@@ -100,7 +100,7 @@ json sweepRunToJson(const SweepRun& run) {
             {"timing", timingToJson(s)},
             {"memory", memoryToJson(s)},
             {"counts", s.counts},
-            {"work", workToJson(s.counts)},
+            {"work", workToJson(s.counts, s.mode)},
             {"error", run.accuracy.error},
             {"smooth_error", run.accuracy.smoothError},
             {"flicker", run.accuracy.flicker}};
@@ -247,55 +247,56 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
     for (const std::string& oracle : oracles)
       for (const SweepLevel& level : equalErrorLevels(runs, givenLevels, scene, oracle))
         byOracle[oracle].push_back(levelToJson(level));
-  return {{"format", kSweepFormat},
-          {"scene", scene.name},
-          {"scene_hash", scene.contentHash},
-          {"scene_path", context.scenePath},
-          {"frames", scene.animation.frames},
-          {"reference", reference},
-          {"runs", std::move(runsJson)},
-          {"fronts", frontsToJson(runs)},
-          {"default_runs", std::move(defaults)},
-          {"equal_error_speedup", std::move(levels)},
-          {"equal_error_speedup_by_oracle", std::move(byOracle)},
-          {"equal_work_speedup", std::move(workLevels)},
-          {"definitions",
-           {{"error",
-             "per reference frame, relative RMS difference of the leaf radiosity against the "
-             "reference's, area-weighted over the non-emitting faces on the reference's grid"},
-            {"smooth_error", "the same between the smooth reconstructions (render --smooth)"},
-            {"flicker",
-             "RMS over consecutive reference frames of the change in the solution minus the "
-             "change in the reference, relative to the reference's RMS at the two frames"},
-            {"temporal_jump",
-             "per reference frame, over the frame boundaries up to the next reference frame: "
-             "the RMS over the non-emitting grid points of the largest jump of the "
-             "reconstruction where a point's time leaf changes (frame by frame: the whole "
-             "change between frames), relative to the reference's RMS at the frame"},
-            {"fronts",
-             "run indices of each Pareto front of timing.total_s against "
-             "error.max_rel_rms, fastest first"},
-            {"equal_error_speedup",
-             "time each mode's front needs to reach the error, interpolated log-log between "
-             "the runs that bracket it, and static_s / spacetime_s; spacetime_s is the least "
-             "over the space-time oracles, each on its own front (spacetime_oracle names the "
-             "fastest); a front that does not "
-             "bracket the error is listed in unreached; one whose every run is below the "
-             "error reaches it at no more than its fastest run's time (static_at_most_s, "
-             "spacetime_at_most_s), which bounds the speedup (speedup_at_least, "
-             "speedup_at_most)"},
-            {"equal_error_speedup_by_oracle",
-             "the same with each space-time oracle's own front, when the sweep ran several"},
-            {"work",
-             "a run's counts weighted by unit costs measured once (seconds of one thread): "
-             "rays_s, form_factors_s and gather_s (links gathered over, summed over the "
-             "steps), adding up to modelled_s; the same input and settings give the same "
-             "work on any machine at any load"},
-            {"equal_work_speedup",
-             "equal_error_speedup with each run's work.modelled_s in place of its "
-             "timing.total_s (static_s and spacetime_s are modelled seconds), on fronts of "
-             "modelled work against error"}}},
-          {"run", runToJson(context.run)}};
+  return {
+      {"format", kSweepFormat},
+      {"scene", scene.name},
+      {"scene_hash", scene.contentHash},
+      {"scene_path", context.scenePath},
+      {"frames", scene.animation.frames},
+      {"reference", reference},
+      {"runs", std::move(runsJson)},
+      {"fronts", frontsToJson(runs)},
+      {"default_runs", std::move(defaults)},
+      {"equal_error_speedup", std::move(levels)},
+      {"equal_error_speedup_by_oracle", std::move(byOracle)},
+      {"equal_work_speedup", std::move(workLevels)},
+      {"definitions",
+       {{"error",
+         "per reference frame, relative RMS difference of the leaf radiosity against the "
+         "reference's, area-weighted over the non-emitting faces on the reference's grid"},
+        {"smooth_error", "the same between the smooth reconstructions (render --smooth)"},
+        {"flicker",
+         "RMS over consecutive reference frames of the change in the solution minus the "
+         "change in the reference, relative to the reference's RMS at the two frames"},
+        {"temporal_jump",
+         "per reference frame, over the frame boundaries up to the next reference frame: "
+         "the RMS over the non-emitting grid points of the largest jump of the "
+         "reconstruction where a point's time leaf changes (frame by frame: the whole "
+         "change between frames), relative to the reference's RMS at the frame"},
+        {"fronts",
+         "run indices of each Pareto front of timing.total_s against "
+         "error.max_rel_rms, fastest first"},
+        {"equal_error_speedup",
+         "time each mode's front needs to reach the error, interpolated log-log between "
+         "the runs that bracket it, and static_s / spacetime_s; spacetime_s is the least "
+         "over the space-time oracles, each on its own front (spacetime_oracle names the "
+         "fastest); a front that does not "
+         "bracket the error is listed in unreached; one whose every run is below the "
+         "error reaches it at no more than its fastest run's time (static_at_most_s, "
+         "spacetime_at_most_s), which bounds the speedup (speedup_at_least, "
+         "speedup_at_most)"},
+        {"equal_error_speedup_by_oracle",
+         "the same with each space-time oracle's own front, when the sweep ran several"},
+        {"work",
+         "a run's counts weighted by its mode's unit costs, measured once (seconds of one thread): "
+         "rays_s, form_factors_s and gather_s (links gathered over, summed over the "
+         "steps), adding up to modelled_s; the same input and settings give the same "
+         "work on any machine at any load"},
+        {"equal_work_speedup",
+         "equal_error_speedup with each run's work.modelled_s in place of its "
+         "timing.total_s (static_s and spacetime_s are modelled seconds), on fronts of "
+         "modelled work against error"}}},
+      {"run", runToJson(context.run)}};
 }
 
 SweepReport readSweepReport(const JsonDocument& document) {

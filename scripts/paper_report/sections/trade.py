@@ -74,8 +74,8 @@ def section_trade(sweeps, figures, reports):
 MODELLED_WORK = (
     "The speedup in modelled work reads the same fronts with each run's modelled work in "
     "place of its time: its counts of shadow rays, form factors and links gathered over, "
-    "weighted by unit costs that `strad_micro` measured once (BM_UnitCosts, "
-    "solver/analysis/work_model.h). The same input and settings give the same work on any "
+    "weighted by each mode's unit costs, which `strad_micro` measured once (BM_UnitCosts, "
+    "solver/analysis/work_model.h, docs/accuracy.md). The same input and settings give the same work on any "
     "machine at any load, so these ratios do not move from run to run; measured over "
     "modelled time, per mode over this run's solves: %s.\n\n")
 
