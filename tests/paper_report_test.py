@@ -237,10 +237,11 @@ class PaperFromFixtures(Rendered):
     def test_long_animations_whole_and_in_windows(self):
         doubling = section(self.paper, 4)
         per_frame = fixture("actor-bench.json")["static"]["timing"]["total_s"] / 75
-        self.assertRow(doubling, "75", "4.00 s (1.00x)", "40.0 MB (1.00x)", "20.0 MB", "", "", "",
-                       seconds(75 * per_frame))
-        self.assertRow(doubling, "3000", "", "", "", "100.0 s (25.00x)", "60.0 MB (1.50x)",
-                       "30.0 MB", seconds(3000 * per_frame))
+        self.assertRow(doubling, "75", "4.00 s (1.00x)", "1.00x", "40.0 MB (1.00x)", "20.0 MB", "",
+                       "", "", "", seconds(75 * per_frame))
+        # The fixture's 3,000 frames model 28x the work of its 75 (140 s over 5 s).
+        self.assertRow(doubling, "3000", "", "", "", "", "100.0 s (25.00x)", "28.00x",
+                       "60.0 MB (1.50x)", "30.0 MB", seconds(3000 * per_frame))
         self.assertIn("in windows of at most 150 frames", doubling)
 
     def test_seams_beside_the_whole_solve_at_the_same_settings(self):

@@ -62,7 +62,9 @@ LENGTHS_NOTE = (
     "in windows of at most %s frames, each a hierarchy of its own freed before the next "
     "(`--window-frames`, docs/formulation.md section 10). Ratios are to the whole solve of 75 "
     "frames. Frame by frame's time is its bench time for 75 frames (section 3) times the "
-    "length over 75, by construction. Single timings on a shared machine.\n")
+    "length over 75, by construction. Single timings on a shared machine; the modelled work "
+    "(section 1), which the machine's load does not move, gives the same ratio without its "
+    "noise.\n")
 
 
 def length_runs(reports, how):
@@ -90,9 +92,11 @@ def section_lengths(reports, benches):
 
     def cells(run):
         if run is None:
-            return ["", "", ""]
+            return ["", "", "", ""]
         t, m = run["timing"]["total_s"], run["memory"]["peak_rss_bytes"]
-        return ["%s (%s)" % (seconds(t), ratio(t, base["timing"]["total_s"])),
+        work = (ratio(run["work"]["modelled_s"], base["work"]["modelled_s"])
+                if "work" in run and "work" in base else "n/a")
+        return ["%s (%s)" % (seconds(t), ratio(t, base["timing"]["total_s"])), work,
                 "%s (%s)" % (megabytes(m), ratio(m, base["memory"]["peak_rss_bytes"])),
                 megabytes(run["memory"]["hierarchy_bytes"])]
 
@@ -102,8 +106,9 @@ def section_lengths(reports, benches):
         rows.append([str(frames)] + cells(whole.get(frames)) + cells(windows.get(frames)) + [fbf])
     some = next(iter(windows.values()), None)
     length = some["settings"]["window_frames"] if some else "?"
-    out.append(table(["frames", "whole: time", "peak RSS", "hierarchy bytes", "windows: time",
-                      "peak RSS", "hierarchy bytes", "frame by frame: time"], rows))
+    out.append(table(["frames", "whole: time", "modelled work", "peak RSS", "hierarchy bytes",
+                      "windows: time", "modelled work", "peak RSS", "hierarchy bytes",
+                      "frame by frame: time"], rows))
     out.append(LENGTHS_NOTE % length)
     return out
 
