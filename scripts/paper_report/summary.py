@@ -1,5 +1,6 @@
 """--summary: the sweeps', benches' and lifetimes' headline numbers beside the paper's, as text."""
 
+from .fronts import levels_with_work
 from .shares import constant_fraction
 from .paper import PAPER
 from .reports import load
@@ -31,14 +32,13 @@ def sweep_lines(sweeps):
     lines = ["Equal-error speedups against converged references (paper, at its own accuracy: "
              "ACTOR %gx, LIGHT %gx):" % (ACTOR["speedup"], LIGHT["speedup"])]
     for r in sweeps:
-        work = r.get("equal_work_speedup", [])
-        for i, entry in enumerate(r["equal_error_speedup"]):
+        for entry, work in levels_with_work(r):
             lines.append("%-8s at %5.1f %% error%s: %s" % (
                 r["scene"], 100 * entry["error"],
                 " (frame by frame's default)" if entry["level"] == "static default" else "",
                 speedup_text(entry)))
-            if i < len(work):
-                lines.append("%-8s   in modelled work: %s" % ("", speedup_text(work[i])))
+            if work:
+                lines.append("%-8s   in modelled work: %s" % ("", speedup_text(work)))
         lines.append("%-8s reference self-error %.1f %%" % (
             r["scene"], 100 * r["reference"]["self_error"]))
     return lines

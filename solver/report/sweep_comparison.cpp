@@ -46,12 +46,12 @@ size_t compareRuns(const SweepReport& base, const SweepReport& current,
 }
 
 // The levels of `what` ("speedup" in time, "work speedup" in modelled work): a drop beyond
-// the limit regresses, for a time only where the machines compare (a modelled work is the
-// same on any machine).
+// the limit regresses, for `timed` levels only where the machines compare (a modelled work is
+// the same on any machine).
 void compareLevels(const std::vector<SweepLevel>& base, const std::vector<SweepLevel>& current,
-                   const std::string& what, const ComparisonLimits& limits,
+                   const std::string& what, bool timed, const ComparisonLimits& limits,
                    Comparison& comparison) {
-  const bool judged = what != "speedup" || !limits.machineIndependent;
+  const bool judged = !timed || !limits.machineIndependent;
   for (const SweepLevel& level : base) {
     const SweepLevel* now = nullptr;
     for (const SweepLevel& candidate : current)
@@ -106,8 +106,8 @@ Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
   Comparison comparison;
   noteReferenceConvergence("BASE", b, comparison);
   noteReferenceConvergence("NEW", c, comparison);
-  compareLevels(b.levels, c.levels, "speedup", limits, comparison);
-  compareLevels(b.workLevels, c.workLevels, "work speedup", limits, comparison);
+  compareLevels(b.levels, c.levels, "speedup", true, limits, comparison);
+  compareLevels(b.workLevels, c.workLevels, "work speedup", false, limits, comparison);
   if (compareRuns(b, c, limits, comparison) == 0)
     at["runs"].fail("has none of BASE's runs (mode and settings): nothing to compare");
   return comparison;

@@ -21,10 +21,10 @@ std::vector<TradePoint> pointsOf(const std::vector<SweepRun>& runs, Mode mode,
   std::vector<TradePoint> points;
   for (size_t i = 0; i < runs.size(); ++i) {
     const Solution& s = runs[i].solution;
+    if (s.mode != mode || (!oracle.empty() && refinementVariant(s.settings) != oracle)) continue;
     const double seconds =
         cost == TradeCost::Time ? s.timing.total_s : modelledWork(s.counts, s.mode).total_s();
-    if (s.mode == mode && (oracle.empty() || refinementVariant(s.settings) == oracle))
-      points.push_back({seconds, runs[i].accuracy.error.max, i});
+    points.push_back({seconds, runs[i].accuracy.error.max, i});
   }
   return points;
 }

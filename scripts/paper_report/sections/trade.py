@@ -1,7 +1,7 @@
 """Section 1: the speed/accuracy trade of both modes against converged references."""
 
 from ..figures.sweeps import pareto
-from ..fronts import pooled_front
+from ..fronts import levels_with_work, pooled_front
 from ..paper import PAPER
 from ..reports import load_reference
 from .frames import movie_links
@@ -75,9 +75,9 @@ MODELLED_WORK = (
     "The speedup in modelled work reads the same fronts with each run's modelled work in "
     "place of its time: its counts of shadow rays, form factors and links gathered over, "
     "weighted by each mode's unit costs, which `strad_micro` measured once (BM_UnitCosts, "
-    "solver/analysis/work_model.h, docs/accuracy.md). The same input and settings give the same work on any "
-    "machine at any load, so these ratios do not move from run to run; measured over "
-    "modelled time, per mode over this run's solves: %s.\n\n")
+    "solver/analysis/work_model.h, docs/accuracy.md). The same input and settings give the "
+    "same work on any machine at any load, so these ratios do not move from run to run; "
+    "measured over modelled time, per mode over this run's solves: %s.\n\n")
 
 
 def speedup_row(scene, entry, work):
@@ -92,11 +92,8 @@ def speedup_row(scene, entry, work):
 
 
 def speedups_table(sweeps):
-    rows = []
-    for scene, sweep in sweeps:
-        work = sweep.get("equal_work_speedup", [])
-        for i, entry in enumerate(sweep["equal_error_speedup"]):
-            rows.append(speedup_row(scene, entry, work[i] if i < len(work) else None))
+    rows = [speedup_row(scene, entry, work)
+            for scene, sweep in sweeps for entry, work in levels_with_work(sweep)]
     return table(["scene", "error", "frame by frame", "space-time", "speedup",
                   "speedup in modelled work", "paper's speedup"], rows)
 
