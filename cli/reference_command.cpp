@@ -1,9 +1,11 @@
-// strad reference SCENE [--stride N] [--grid-spacing X] [--coarser-factor X] [settings]
-// [--report FILE]: a converged frame-by-frame solution at every Nth frame on an evaluation
-// grid, with its self-error (SPEC section 5).
+// strad reference SCENE [--method hierarchical-radiosity|path-tracing] [--stride N]
+// [--grid-spacing X] [--coarser-factor X | --paths N --seed N] [--cross-check FILE] [settings]
+// [--report FILE]: a converged answer at every Nth frame on an evaluation grid, with its
+// self-error (SPEC section 5), from a fine frame-by-frame solve or from path tracing.
 
 #include <cmath>
 #include <iostream>
+#include <set>
 
 #include "baseline/frame_by_frame.h"
 #include "cli/commands.h"
@@ -11,6 +13,7 @@
 #include "cli/solver_options.h"
 #include "solver/analysis/reference_error.h"
 #include "solver/report/reference_report.h"
+#include "solver/report/schema.h"
 #include "solver/scene/placement.h"
 #include "solver/util/error.h"
 #include "solver/util/format.h"
@@ -34,11 +37,21 @@ constexpr double kDefaultGridSpacing = 0.25;
 constexpr double kDefaultCoarserFactor = 2;
 
 struct ReferencePlan {
+  ReferenceMethod method = ReferenceMethod::HierarchicalRadiosity;
   SolverSettings settings;
   int stride = kDefaultStride;
   double gridSpacing = kDefaultGridSpacing;
   double coarserFactor = kDefaultCoarserFactor;
+  PathTracingSettings pathTracing;
+  std::string crossCheck;  // a reference file to compare with this one, if any
+  std::set<std::string> tracingFlags, solvingFlags;  // each method's own flags, as given
 };
+
+std::vector<int> referenceFrames(const Scene& scene, int stride) {
+  std::vector<int> frames;
+  for (int k = 0; k < scene.animation.frames; k += stride) frames.push_back(k);
+  return frames;
+}
 
 // The frame-by-frame solve of `frames` at `settings`, sampled on `grid`; adds to *seconds and
 // clears *converged when a frame did not converge.
@@ -113,8 +126,7 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
   r.gridSpacing = plan.gridSpacing;
   r.coarserSettings = coarsened(r.settings, plan.coarserFactor);
   r.coarsestSettings = coarsened(r.coarserSettings, plan.coarserFactor);
-  std::vector<int> frames;
-  for (int k = 0; k < scene.animation.frames; k += plan.stride) frames.push_back(k);
+  const std::vector<int> frames = referenceFrames(scene, plan.stride);
   // Held at once, in radiosities (12 bytes) per point and frame: the leaf and smooth radiosity
   // of the three solves (6), and the reference's two again as JSON numbers (3 of 16 bytes: 4
   // each) and as text (3 of about 10 bytes: 3 each).
@@ -148,6 +160,93 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
   return r;
 }
 
+// Path tracing at every reference frame (analysis/path_traced_grid.h), its standard error
+// as the self-error.
+Reference computePathTracedReference(const Scene& scene, const ReferencePlan& plan) {
+  Reference r;
+  r.scene = scene.name;
+  r.sceneHash = scene.contentHash;
+  r.animationFrames = scene.animation.frames;
+  r.method = ReferenceMethod::PathTracing;
+  r.pathTracing = plan.pathTracing;
+  r.gridSpacing = plan.gridSpacing;
+  r.samples.frames = referenceFrames(scene, plan.stride);
+  // Held at once, per point and frame: the estimate and its standard error, and the estimate
+  // again as JSON numbers and as text (as computeReference counts them).
+  constexpr double kValuesPerFrame = 2 + 4 + 3;
+  EvaluationGrid::checkMemoryCap(scene, plan.gridSpacing,
+                                 kValuesPerFrame * double(r.samples.frames.size()),
+                                 plan.settings.maxMemoryBytes);
+  const EvaluationGrid grid = EvaluationGrid::withSpacing(scene, plan.gridSpacing);
+  const auto start = Clock::now();
+  const Placement placement(scene);
+  const Visibility visibility(placement);
+  const GridPathTracer tracer(visibility, grid);
+  std::vector<std::vector<Rgb>> noise;
+  {
+    ProgressBar bar;
+    const int total = int(r.samples.frames.size());
+    for (int k : r.samples.frames) {
+      const int done = int(noise.size());
+      bar.update(ProgressReport{.frameBegin = done, .frameEnd = done + 1, .frames = total});
+      PathTracedFrame traced = tracer.trace(k, plan.pathTracing);
+      r.samples.radiosity.push_back(std::move(traced.radiosity));
+      noise.push_back(std::move(traced.standardError));
+    }
+  }
+  r.solveSeconds = secondsSince(start);
+  r.samples.smooth = r.samples.radiosity;
+  // The estimates against themselves plus their standard errors: the noise relative to them.
+  std::vector<double> perFrame;
+  for (size_t j = 0; j < noise.size(); ++j) {
+    RelativeRms rms;
+    for (size_t i = 0; i < grid.points().size(); ++i)
+      if (!grid.points()[i].emits)
+        rms.add(grid.points()[i].weight, r.samples.radiosity[j][i],
+                r.samples.radiosity[j][i] + noise[j][i]);
+    perFrame.push_back(rms.value());
+  }
+  r.selfError = RadiosityDifference::of(std::move(perFrame));
+  r.smoothSelfError = r.selfError;
+  return r;
+}
+
+// How far another reference of the scene, at the same frames on the same grid, is from this
+// one: its values judged against this one's as a solution is.
+nlohmann::json crossCheckToJson(const Scene& scene, const Reference& reference,
+                                const std::string& path, uint64_t maxMemoryBytes) {
+  const Reference other =
+      readReference(JsonDocument(path, kReferenceFormat, maxMemoryBytes), scene);
+  if (other.samples.frames != reference.samples.frames ||
+      other.gridSpacing != reference.gridSpacing)
+    throw InputError("--cross-check", path +
+                                          " is not at this reference's frames on its grid "
+                                          "(--stride and --grid-spacing)");
+  const EvaluationGrid grid = EvaluationGrid::withSpacing(scene, reference.gridSpacing);
+  const ReferenceError difference = errorAgainstReference(grid, reference.samples, other.samples);
+  nlohmann::json j = referenceSummaryToJson(other, path);
+  j["difference"] = difference.error;
+  j["smooth_difference"] = difference.smoothError;
+  return j;
+}
+
+// Each method's options, refused with the other's: a setting that changes nothing is a mistake.
+void checkMethodOptions(const ReferencePlan& plan) {
+  if (plan.method == ReferenceMethod::HierarchicalRadiosity) {
+    if (!plan.tracingFlags.empty())
+      throw InputError(*plan.tracingFlags.begin(), "is an option of --method path-tracing");
+    return;
+  }
+  if (!plan.solvingFlags.empty())
+    throw InputError(*plan.solvingFlags.begin(), "is an option of --method hierarchical-radiosity");
+  for (const std::string& key : *plan.settings.given)
+    if (key != "threads")
+      throw InputError("--method", "path-tracing solves no hierarchy, but a solver setting (" +
+                                       key +
+                                       ") was given: it takes --paths, --seed, --threads "
+                                       "and the grid's options");
+}
+
 }  // namespace
 
 int runReferenceCommand(const Arguments& arguments) {
@@ -156,16 +255,27 @@ int runReferenceCommand(const Arguments& arguments) {
   plan.settings.eps = kReferenceEps;
   plan.settings.minArea = kReferenceMinArea;
   CommandLine commandLine(
-      "reference SCENE [--stride N] [--report FILE] [options]",
-      "Solves every Nth frame of SCENE frame by frame at fine settings and writes a\n"
-      "strad-reference/1 file: the leaf radiosity and its smooth reconstruction at those\n"
-      "frames on an evaluation grid, and the self-error: the same frames solved at settings\n"
-      "coarser by --coarser-factor (eps and min area times it) and by its square, judged\n"
-      "against the reference (their differences over non-emitting faces, per frame), with the\n"
-      "reference's own error estimated from them. `strad solve --reference` and `strad sweep`\n"
-      "judge solutions against it.");
+      "reference SCENE [--method METHOD] [--stride N] [--report FILE] [options]",
+      "Computes a converged answer at every Nth frame of SCENE and writes a strad-reference/1\n"
+      "file: the radiosity at those frames on an evaluation grid, and its self-error.\n"
+      "--method hierarchical-radiosity (the default) solves the frames frame by frame at fine\n"
+      "settings, keeps the leaf radiosity and its smooth reconstruction, and takes as its\n"
+      "self-error the same frames solved at settings coarser by --coarser-factor (eps and min\n"
+      "area times it) and by its square, judged against the reference, with the reference's\n"
+      "own error estimated from them. --method path-tracing estimates the radiosity at each\n"
+      "point by --paths Monte Carlo paths, with no hierarchy; its self-error is its standard\n"
+      "error. `strad solve --reference` and `strad sweep` judge solutions against either.");
   commandLine.addPositional("SCENE", "the scene file (strad-scene/1 JSON)", &scenePath);
   addReportOption(commandLine, &destination);
+  commandLine.addOption(
+      "--method", "METHOD",
+      "hierarchical-radiosity or path-tracing (default hierarchical-radiosity)",
+      [&plan](const std::string& v) {
+        plan.method =
+            parseChoice("--method", v, {"hierarchical-radiosity", "path-tracing"}) == "path-tracing"
+                ? ReferenceMethod::PathTracing
+                : ReferenceMethod::HierarchicalRadiosity;
+      });
   commandLine.addOption(
       "--stride", "N",
       "solve frames 0, N, 2N, ... (>= 1; default " + std::to_string(plan.stride) + ")",
@@ -178,23 +288,50 @@ int runReferenceCommand(const Arguments& arguments) {
                           plan.gridSpacing = parsePositiveNumber("--grid-spacing", v);
                         });
   commandLine.addOption("--coarser-factor", "X",
-                        "the self-error's solves multiply eps and min area by X and X^2 (> 1; "
-                        "default " +
+                        "hierarchical radiosity: the self-error's solves multiply eps and min "
+                        "area by X and X^2 (> 1; default " +
                             formatNumber(plan.coarserFactor) + ")",
                         [&plan](const std::string& v) {
                           plan.coarserFactor = parsePositiveNumber("--coarser-factor", v);
                           if (!(plan.coarserFactor > 1))
                             throw InputError("--coarser-factor", "must be > 1, got " + v);
+                          plan.solvingFlags.insert("--coarser-factor");
                         });
+  commandLine.addOption("--paths", "N",
+                        "path tracing: paths per grid point (>= 1; default " +
+                            std::to_string(plan.pathTracing.pathsPerPoint) + ")",
+                        [&plan](const std::string& v) {
+                          plan.pathTracing.pathsPerPoint = parseInteger("--paths", v, 1);
+                          plan.tracingFlags.insert("--paths");
+                        });
+  commandLine.addOption("--seed", "N",
+                        "path tracing: the random streams' seed (>= 0; default " +
+                            std::to_string(plan.pathTracing.seed) + ")",
+                        [&plan](const std::string& v) {
+                          plan.pathTracing.seed = uint64_t(parseInteger("--seed", v, 0));
+                          plan.tracingFlags.insert("--seed");
+                        });
+  commandLine.addOption("--cross-check", "FILE",
+                        "another reference of SCENE at the same frames and grid: the report "
+                        "gives its difference from this one (cross_check)",
+                        [&plan](const std::string& v) { plan.crossCheck = v; });
   addSolverOptions(commandLine, &plan.settings);
   if (!commandLine.parse(arguments)) return 0;
+  checkMethodOptions(plan);
   // --min-area-fraction replaces the default smallest area as --min-area does.
   if (plan.settings.given->count("min_area_fraction")) plan.settings.minArea = 0;
   // One line: some 400,000 numbers, which indentation would put one a line.
   solveAndReport(
       scenePath, plan.settings, destination, 0,
       [&plan](const Scene& scene, const ReportContext& context) {
-        return referenceToJson(computeReference(scene, plan), context);
+        const Reference reference = plan.method == ReferenceMethod::PathTracing
+                                        ? computePathTracedReference(scene, plan)
+                                        : computeReference(scene, plan);
+        nlohmann::json report = referenceToJson(reference, context);
+        if (!plan.crossCheck.empty())
+          report["cross_check"] =
+              crossCheckToJson(scene, reference, plan.crossCheck, plan.settings.maxMemoryBytes);
+        return report;
       },
       -1);
   return 0;

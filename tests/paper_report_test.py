@@ -142,8 +142,20 @@ class PaperFromFixtures(Rendered):
             "%d (stride %d)" % (len(frames), frames[1] - frames[0]), percent(info["self_error"]),
             percent(reference["self_error"]["convergence"]["estimated_max_rel_rms"]),
             "%.2f" % reference["self_error"]["convergence"]["order"],
-            "%.1fx" % (static_default["error"]["max_rel_rms"] / info["self_error"]),
+            "%.1fx" % (static_default["error"]["max_rel_rms"] / info["self_error"]), "n/a",
             seconds(timing["total_s"] + timing["coarser_s"] + timing["coarsest_s"]))
+
+    def test_a_path_traced_reference_and_its_cross_check(self):
+        sys.path.insert(0, os.path.dirname(PROGRAM))
+        from paper_report.sections.trade import describe_reference, reference_cells
+        traced = {"self_error": {"max_rel_rms": 0.011, "error": {}},
+                  "timing": {"total_s": 300.0},
+                  "cross_check": {"difference": {"max_rel_rms": 0.114},
+                                  "smooth_difference": {"max_rel_rms": 0.102}}}
+        self.assertEqual(reference_cells(traced), ("n/a", "n/a", "11.4 % (smooth 10.2 %)",
+                                                   seconds(300.0)))
+        self.assertEqual(describe_reference({"path_tracing": {"paths_per_point": 8192}}),
+                         "path tracing, 8,192 paths a point")
 
     def test_every_run_and_the_fronts(self):
         sweep = fixture("sweeps/actor-sweep.json")

@@ -228,3 +228,55 @@ TEST_CASE("sweep and solve --reference refuse bad input naming the file or flag"
     requireBadInput("sweep '" + kBlocker + "' --eps 0.05", "--reference", dir);
   }
 }
+
+TEST_CASE("a path-traced reference judges solutions and cross-checks a solved one", "[reference]") {
+  TempDir dir;
+  const fs::path traced = dir / "traced.json", solved = dir / "solved.json";
+  requireSuccess("reference '" + kSquares + "' --report " + quoted(solved), dir);
+  requireSuccess("reference '" + kSquares + "' --method path-tracing --cross-check " +
+                     quoted(solved) + " --report " + quoted(traced),
+                 dir);
+  const json reference = readJson(traced);
+  CHECK(reference["method"] == "path-tracing");
+  CHECK(reference["path_tracing"]["paths_per_point"] == 4096);
+  CHECK(!reference.contains("settings"));
+  CHECK(!reference.contains("smooth_radiosity"));
+  // Its standard error, at 4096 paths a point, is about half a percent here.
+  const double noise = reference["self_error"]["max_rel_rms"].get<double>();
+  CHECK(noise > 0);
+  CHECK(noise < 0.01);
+  CHECK(receiverRmsAgainstExact(traced) < 0.01 * 0.2);
+  // The solved reference's smooth reconstruction is within 1 % of the exact point values here;
+  // its leaves are constant over elements the radiosity varies across, a few percent off.
+  const json& check = reference["cross_check"];
+  CHECK(check["method"] == "hierarchical-radiosity");
+  CHECK(check["smooth_difference"]["max_rel_rms"].get<double>() < 0.01 + noise);
+  CHECK(check["difference"]["max_rel_rms"].get<double>() < 0.05);
+
+  // Judged against it as against a solved one; the sweep names it by its paths.
+  const fs::path swept = dir / "swept.json";
+  requireSuccess("sweep '" + kSquares + "' --reference " + quoted(traced) +
+                     " --modes static --eps 0.01 --min-area 0.05 --report " + quoted(swept),
+                 dir);
+  const json sweep = readJson(swept);
+  CHECK(sweep["reference"]["method"] == "path-tracing");
+  CHECK(sweep["reference"]["path_tracing"]["seed"] == 1);
+  CHECK(sweep["runs"][0]["error"]["max_rel_rms"].get<double>() > 0);
+  requireSuccess("compare " + quoted(swept) + " " + quoted(swept), dir);
+}
+
+TEST_CASE("strad reference refuses each method's options under the other", "[reference]") {
+  TempDir dir;
+  const std::string reference = "reference '" + kSquares + "' --report " + quoted(dir / "r.json");
+  requireBadInput(reference + " --method path-tracing --eps 0.01", "--method", dir);
+  requireBadInput(reference + " --method path-tracing --coarser-factor 3", "--coarser-factor", dir);
+  requireBadInput(reference + " --paths 100", "--paths", dir);
+  requireBadInput(reference + " --method monte-carlo", "--method", dir);
+  requireBadInput(reference + " --method path-tracing --paths 0", "--paths", dir);
+  const fs::path other = dir / "other.json";
+  requireSuccess("reference '" + kSquares + "' --eps 0.01 --min-area 0.05 --grid-spacing 0.5 " +
+                     "--report " + quoted(other),
+                 dir);
+  requireBadInput(reference + " --method path-tracing --paths 16 --cross-check " + quoted(other),
+                  "--cross-check", dir);
+}

@@ -43,7 +43,7 @@ lifetimes 2
 long_actor 3
 movie 2
 paper 1
-reference 4
+reference 8
 render 2
 sweep 4
 sweep_run $1
@@ -54,6 +54,8 @@ windows_run 4"
         { cat "$work/dry-run.txt"; exit 1; }
       job_counts "$work/dry-run.txt" >"$work/counts.txt"
     }
+    # Each scene's two references: the sweeps' (path-traced) and the solved one it is
+    # cross-checked against.
     # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
     # 2 time bases) sweep solves; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at 2 and
     # in windows at 2; 2 scenes x 2 variants in windows against the reference.

@@ -4,21 +4,37 @@ strad: build/strad
 reports: reports
 python: /usr/bin/python3
 
-# Every reference's settings (strad reference). The reference's file name carries a key made of
-# these and the scene file's bytes, so a reference is recomputed only when one of them changes,
-# never because the binary did: a reference is a converged answer, not a speed. Bump
-# `generation` when the solver's converged answer changes (a fix in the form factors, say).
+# The sweeps' reference of every scene (strad reference): path tracing at the evaluation grid's
+# points (docs/accuracy.md, "Which reference judges"), whose standard error, its self-error, is
+# known at every point. The reference's file name carries a key made of these settings and the
+# scene file's bytes, so a reference is recomputed only when one of them changes, never because
+# the binary did: a reference is a converged answer, not a speed. Bump `generation` when the
+# answer changes (a fix in the tracer, say).
 reference:
+  generation: 3
+  method: path-tracing
+  stride: 5
+  grid_spacing: 0.25
+  paths: 8192
+  seed: 1
+# Per scene, settings that differ from `reference` (and so its key): the small scenes' grids see
+# a 0.55 m wall; their errors are smaller, so their noise must be too (a quarter of the smallest
+# error swept, docs/accuracy.md).
+reference_by_scene:
+  cornell-moving: {grid_spacing: 0.025, paths: 16384}
+  blocker-blink: {grid_spacing: 0.05, paths: 65536}
+# The reference each one is cross-checked against (its `cross_check`, paper.md section 1): the
+# frame-by-frame solve at fine settings that judged the sweeps before path tracing, kept under
+# the same key. The small scenes refine to a scene-relative default min area far under ACTOR's
+# (4e-5 m^2 in the 0.55 m box), so theirs go 8x finer than that.
+cross_check:
   generation: 2
   stride: 5
   eps: 0.0001
   min_area: 0.0005
   grid_spacing: 0.25
   coarser_factor: 2
-# Per scene, reference settings that differ from `reference` (and so its key): the small scenes
-# refine to a scene-relative default min area far under ACTOR's (4e-5 m^2 in the 0.55 m box),
-# so their references go 8x finer than that, judged on a grid that sees a 0.55 m wall.
-reference_by_scene:
+cross_check_by_scene:
   cornell-moving: {min_area: 5.0e-6, grid_spacing: 0.025}
   blocker-blink: {min_area: 6.3e-6, grid_spacing: 0.05}
 

@@ -59,7 +59,7 @@ std::vector<std::vector<Rgb>> readValues(const JsonCursor& c, size_t frames, siz
   return out;
 }
 
-nlohmann::json selfErrorToJson(const Reference& r) {
+nlohmann::json solvedSelfErrorToJson(const Reference& r) {
   nlohmann::json self = {
       {"method",
        "the same frame-by-frame solve at coarser settings (coarser_settings: eps and min area "
@@ -77,7 +77,52 @@ nlohmann::json selfErrorToJson(const Reference& r) {
   return self;
 }
 
+nlohmann::json tracedSelfErrorToJson(const Reference& r) {
+  return {{"method",
+           "the standard error of the path-traced estimates, per frame sqrt(sum w |sigma|^2 / "
+           "sum w |R|^2) over the non-emitting points: what the reference's noise adds, in "
+           "quadrature, to the error of a solution judged against it"},
+          {"max_rel_rms", r.selfErrorMax()},
+          {"error", r.selfError}};
+}
+
+// The keys that say how the reference was made, by its method.
+nlohmann::json methodToJson(const Reference& r) {
+  if (r.method == ReferenceMethod::PathTracing)
+    return {{"method", referenceMethodName(r.method)},
+            {"path_tracing",
+             {{"paths_per_point", r.pathTracing.pathsPerPoint}, {"seed", r.pathTracing.seed}}}};
+  return {{"method", referenceMethodName(r.method)}, {"settings", r.settings}};
+}
+
+// The method keys of a reference (none before path tracing: hierarchical).
+ReferenceMethod readMethod(const JsonCursor& c) {
+  const auto method = c.find("method");
+  if (!method || method->string() == referenceMethodName(ReferenceMethod::HierarchicalRadiosity))
+    return ReferenceMethod::HierarchicalRadiosity;
+  if (method->string() == referenceMethodName(ReferenceMethod::PathTracing))
+    return ReferenceMethod::PathTracing;
+  method->fail("is neither \"hierarchical-radiosity\" nor \"path-tracing\"");
+}
+
 }  // namespace
+
+const char* referenceMethodName(ReferenceMethod method) {
+  return method == ReferenceMethod::PathTracing ? "path-tracing" : "hierarchical-radiosity";
+}
+
+std::string pathTracingKey(const PathTracingSettings& settings) {
+  return "path-tracing paths=" + std::to_string(settings.pathsPerPoint) +
+         " seed=" + std::to_string(settings.seed);
+}
+
+PathTracingSettings readPathTracing(const JsonCursor& c) {
+  PathTracingSettings settings;
+  settings.pathsPerPoint = c["paths_per_point"].integer();
+  if (settings.pathsPerPoint < 1) c["paths_per_point"].fail("must be >= 1");
+  settings.seed = c["seed"].count();
+  return settings;
+}
 
 std::optional<ConvergenceEstimate> estimateFromConvergence(double d1, double d2, double factor) {
   if (!(d1 > 0) || !(d2 > d1) || !(factor > 1)) return std::nullopt;
@@ -91,25 +136,30 @@ std::optional<ConvergenceEstimate> estimateFromConvergence(double d1, double d2,
 }
 
 nlohmann::json referenceToJson(const Reference& r, const ReportContext& context) {
-  return {{"format", kReferenceFormat},
-          {"scene", r.scene},
-          {"scene_hash", r.sceneHash},
-          {"scene_path", context.scenePath},
-          {"animation_frames", r.animationFrames},
-          {"settings", r.settings},
-          {"frames", r.samples.frames},
-          {"grid",
-           {{"spacing_m", r.gridSpacing},
-            {"points", r.samples.radiosity.empty() ? 0 : r.samples.radiosity.front().size()}}},
-          {"converged", r.converged},
-          {"self_error", selfErrorToJson(r)},
-          {"timing",
-           {{"total_s", r.solveSeconds},
-            {"coarser_s", r.coarserSeconds},
-            {"coarsest_s", r.coarsestSeconds}}},
-          {"radiosity", valuesToJson(r.samples.radiosity)},
-          {"smooth_radiosity", valuesToJson(r.samples.smooth)},
-          {"run", runToJson(context.run)}};
+  const bool traced = r.method == ReferenceMethod::PathTracing;
+  nlohmann::json j = {{"format", kReferenceFormat},
+                      {"scene", r.scene},
+                      {"scene_hash", r.sceneHash},
+                      {"scene_path", context.scenePath},
+                      {"animation_frames", r.animationFrames}};
+  j.update(methodToJson(r));
+  j.update({{"frames", r.samples.frames},
+            {"grid",
+             {{"spacing_m", r.gridSpacing},
+              {"points", r.samples.radiosity.empty() ? 0 : r.samples.radiosity.front().size()}}},
+            {"converged", r.converged},
+            {"self_error", traced ? tracedSelfErrorToJson(r) : solvedSelfErrorToJson(r)}});
+  if (traced)
+    j["timing"] = {{"total_s", r.solveSeconds}};
+  else
+    j["timing"] = {{"total_s", r.solveSeconds},
+                   {"coarser_s", r.coarserSeconds},
+                   {"coarsest_s", r.coarsestSeconds}};
+  j["radiosity"] = valuesToJson(r.samples.radiosity);
+  // A path-traced reference's smooth values are its point estimates: not written twice.
+  if (!traced) j["smooth_radiosity"] = valuesToJson(r.samples.smooth);
+  j["run"] = runToJson(context.run);
+  return j;
 }
 
 Reference readReference(const JsonDocument& document, const Scene& scene) {
@@ -124,7 +174,12 @@ Reference readReference(const JsonDocument& document, const Scene& scene) {
   if (r.animationFrames != scene.animation.frames)
     c["animation_frames"].fail("differs from the scene's " +
                                std::to_string(scene.animation.frames));
-  r.settings = readSettings(c["settings"]);
+  r.method = readMethod(c);
+  const bool traced = r.method == ReferenceMethod::PathTracing;
+  if (traced)
+    r.pathTracing = readPathTracing(c["path_tracing"]);
+  else
+    r.settings = readSettings(c["settings"]);
   for (const JsonCursor& frame : c["frames"].elements()) {
     const int k = frame.integer();
     if (k < 0 || k >= r.animationFrames) frame.fail("is outside the animation");
@@ -143,28 +198,33 @@ Reference readReference(const JsonDocument& document, const Scene& scene) {
   r.converged = c["converged"].boolean();
   const size_t frames = r.samples.frames.size();
   const JsonCursor self = c["self_error"];
-  r.coarserSettings = readSettings(self["coarser_settings"]);
   r.selfError = readDifference(self["error"], frames);
+  const JsonCursor timing = c["timing"];
+  r.solveSeconds = timing["total_s"].nonNegativeNumber();
+  r.samples.radiosity = readValues(c["radiosity"], frames, points);
+  if (traced) {
+    r.smoothSelfError = r.selfError;
+    r.samples.smooth = r.samples.radiosity;
+    return r;
+  }
+  r.coarserSettings = readSettings(self["coarser_settings"]);
   r.smoothSelfError = readDifference(self["smooth_error"], frames);
   r.coarsestSettings = readSettings(self["coarsest_settings"]);
   r.coarsestError = readDifference(self["coarsest_error"], frames);
-  const JsonCursor timing = c["timing"];
-  r.solveSeconds = timing["total_s"].nonNegativeNumber();
   r.coarserSeconds = timing["coarser_s"].nonNegativeNumber();
   r.coarsestSeconds = timing["coarsest_s"].nonNegativeNumber();
-  r.samples.radiosity = readValues(c["radiosity"], frames, points);
   r.samples.smooth = readValues(c["smooth_radiosity"], frames, points);
   return r;
 }
 
 nlohmann::json referenceSummaryToJson(const Reference& r, const std::string& file) {
-  return {{"file", file},
-          {"scene_hash", r.sceneHash},
-          {"settings", r.settings},
-          {"frames", r.samples.frames},
-          {"grid_spacing_m", r.gridSpacing},
-          {"self_error", r.selfErrorMax()},
-          {"converged", r.converged}};
+  nlohmann::json j = {{"file", file}, {"scene_hash", r.sceneHash}};
+  j.update(methodToJson(r));
+  j.update({{"frames", r.samples.frames},
+            {"grid_spacing_m", r.gridSpacing},
+            {"self_error", r.selfErrorMax()},
+            {"converged", r.converged}});
+  return j;
 }
 
 }  // namespace strad

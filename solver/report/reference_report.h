@@ -8,30 +8,50 @@
 #include <string>
 
 #include "solver/analysis/grid_frames.h"
+#include "solver/analysis/path_traced_grid.h"
 #include "solver/report/report.h"
 
 namespace strad {
 
 inline constexpr const char* kReferenceFormat = "strad-reference/1";
 
+// How a reference was computed: a frame-by-frame solve at fine settings, or path tracing
+// (analysis/path_traced_grid.h).
+enum class ReferenceMethod { HierarchicalRadiosity, PathTracing };
+const char* referenceMethodName(ReferenceMethod method);
+
 struct Reference {
   std::string scene, sceneHash;
   int animationFrames = 0;
-  SolverSettings settings;
+  ReferenceMethod method = ReferenceMethod::HierarchicalRadiosity;
   double gridSpacing = 0;  // m, EvaluationGrid::withSpacing
-  GridFrames samples;      // at every stride-th frame
-  bool converged = true;   // every frame of the reference's and its self-error's solves converged
-  // The self-error: the same solve at coarser settings (eps and min area times the factor f)
-  // and at coarsest (times f^2), each judged against this one.
-  SolverSettings coarserSettings, coarsestSettings;
-  RadiosityDifference selfError, smoothSelfError;                    // coarser against this
-  RadiosityDifference coarsestError;                                 // coarsest against this
-  double solveSeconds = 0, coarserSeconds = 0, coarsestSeconds = 0;  // wall times
+  // At every stride-th frame. A path-traced reference's point estimates are its smooth values
+  // too: there is no element to be constant over.
+  GridFrames samples;
+  bool converged = true;  // every frame of the reference's and its self-error's solves converged
+  // The self-error. Of a hierarchical reference: the same solve at coarser settings (eps and
+  // min area times the factor f) and at coarsest (times f^2), each judged against this one. Of
+  // a path-traced one: its standard error, sqrt(sum w |sigma|^2 / sum w |R|^2) per frame over
+  // the non-emitting points, which adds in quadrature to the error of what it judges.
+  RadiosityDifference selfError, smoothSelfError;
+  double solveSeconds = 0;  // wall time
+  // A hierarchical reference's settings and its self-error's solves.
+  SolverSettings settings, coarserSettings, coarsestSettings;
+  RadiosityDifference coarsestError;  // coarsest against this
+  double coarserSeconds = 0, coarsestSeconds = 0;
+  // A path-traced reference's paths.
+  PathTracingSettings pathTracing;
 
-  // The headline self-error: the coarser solve's difference, the largest over the frames, as
-  // the sweeps' errors are judged. Conservative: it holds the coarser solve's own error.
+  // The headline self-error, the largest over the frames, as the sweeps' errors are judged.
+  // Conservative for a hierarchical reference: it holds the coarser solve's own error.
   double selfErrorMax() const { return selfError.max; }
 };
+
+// The paths of a path-traced reference as one line, "path-tracing paths=4096 seed=1": two
+// references with the same line (and scene, frames and grid) hold the same values.
+std::string pathTracingKey(const PathTracingSettings& settings);
+// A reference's or a summary's "path_tracing" object.
+PathTracingSettings readPathTracing(const JsonCursor& c);
 
 // The reference's own error estimated from the convergence study, when the errors shrink as a
 // power of the fineness and are independent of each other (they add in quadrature): with d1,
@@ -54,8 +74,9 @@ nlohmann::json referenceToJson(const Reference& reference, const ReportContext& 
 // arrays that do not fit the grid) or of another scene (scene_hash).
 Reference readReference(const JsonDocument& document, const Scene& scene);
 
-// What a report judged against a reference says about it: file, scene_hash, settings,
-// frames, grid spacing, the self-error and whether the reference converged.
+// What a report judged against a reference says about it: file, scene_hash, method, settings
+// (a hierarchical reference's) or path_tracing, frames, grid spacing, the self-error and
+// whether the reference converged.
 nlohmann::json referenceSummaryToJson(const Reference& reference, const std::string& file);
 
 }  // namespace strad

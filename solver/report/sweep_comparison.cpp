@@ -98,8 +98,7 @@ Comparison compareSweeps(const JsonDocument& base, const JsonDocument& current,
   const JsonCursor at = current.root();
   if (b.sceneHash != c.sceneHash)
     at["scene_hash"].fail("differs from BASE's: the sweeps are not of the same scene file");
-  if (resultSettingsKey(b.referenceSettings) != resultSettingsKey(c.referenceSettings) ||
-      b.referenceSelfError != c.referenceSelfError)
+  if (b.referenceKey != c.referenceKey || b.referenceSelfError != c.referenceSelfError)
     at["reference"].fail(
         "differs from BASE's: errors against different references do not "
         "compare");

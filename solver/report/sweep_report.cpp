@@ -305,7 +305,12 @@ SweepReport readSweepReport(const JsonDocument& document) {
   sweep.scene = c["scene"].string();
   sweep.sceneHash = c["scene_hash"].string();
   const JsonCursor reference = c["reference"];
-  sweep.referenceSettings = readSettings(reference["settings"]);
+  // A path-traced reference has no solver settings (sweeps before it were all hierarchical).
+  if (const auto traced = reference.find("path_tracing")) {
+    sweep.referenceKey = pathTracingKey(readPathTracing(*traced));
+  } else {
+    sweep.referenceKey = resultSettingsKey(readSettings(reference["settings"]));
+  }
   sweep.referenceSelfError = readNonNegative(reference["self_error"]);
   if (const auto converged = reference.find("converged"))
     sweep.referenceConverged = converged->boolean();

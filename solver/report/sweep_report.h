@@ -60,7 +60,8 @@ nlohmann::json makeSweepReport(const std::vector<SweepRun>& runs, const nlohmann
 // reference's frames) and equal-error entries, every key checked.
 struct SweepReport {
   std::string scene, sceneHash;
-  SolverSettings referenceSettings;
+  // What the reference's values depend on: pathTracingKey, or its settings' resultSettingsKey.
+  std::string referenceKey;
   double referenceSelfError = 0;
   // reference.converged; none in sweeps written before it.
   std::optional<bool> referenceConverged;

@@ -10,8 +10,8 @@ from ..text import (count, describe_settings, jump, mode_name, oracle_of, percen
 
 INTRODUCTION = (
     "Each mode is run at several settings (`strad sweep`, one `strad solve --reference` "
-    "a job in the workflow); each run's error is its distance from a converged frame-by-"
-    "frame reference (`strad reference`): per reference frame, the relative RMS difference "
+    "a job in the workflow); each run's error is its distance from a converged reference "
+    "(`strad reference`): per reference frame, the relative RMS difference "
     "of the radiosity as the solver holds it, area-weighted over the faces that do not "
     "emit, on the reference's evaluation grid; the max over the reference frames is the "
     "error here. The front of each mode is the runs no other run of that mode beats in "
@@ -28,10 +28,15 @@ NOT_REACHED = (
     "most\").\n\n")
 
 REFERENCE_NOTE = (
-    "The self-error is the reference's difference from the same frames solved at twice its "
-    "eps and min area (conservative: it holds that coarser solve's own error). A third "
-    "solve at four times gives the observed order p of the convergence, and, if the errors "
-    "of the three are independent (they add in quadrature), the reference's own error. "
+    "A path-traced reference (`--method path-tracing`) estimates the radiosity at each grid "
+    "point by Monte Carlo paths, with no hierarchy: its self-error is its standard error, "
+    "which adds in quadrature to the error of what it judges (at a quarter of an error, 3 % "
+    "of it). Its cross-check is the frame-by-frame reference solved at fine settings "
+    "(`--method hierarchical-radiosity`, which judged the sweeps before), judged against it "
+    "as a solution is: leaves, and smooth reconstruction. A solved reference's self-error is "
+    "its difference from the same frames solved at twice its eps and min area; a third solve "
+    "at four times gives the observed order p of the convergence and, if the errors of the "
+    "three are independent (they add in quadrature), its own error. "
     "Flicker: the RMS over consecutive reference frames of the change in the solution minus "
     "the change in the reference, relative to the reference (0 for a steady bias); the smooth "
     "error is that of the smooth reconstruction, what `render --smooth` shows.\n\n")
@@ -131,37 +136,50 @@ def defaults_table(sweeps):
 
 
 def reference_cells(reference):
-    """The reference's own error estimated, the observed order and its time, from the
-    reference file (n/a where it is not found)."""
-    estimated, order, timing = "n/a", "n/a", "n/a"
+    """A solved reference's own error estimated and observed order, the solved reference's
+    difference from a path-traced one (its cross-check), and the reference's time, from the
+    reference file (n/a where it is not found or does not say)."""
+    estimated, order, cross_check, timing = "n/a", "n/a", "n/a", "n/a"
     if reference:
         convergence = reference["self_error"].get("convergence")
         if convergence:
             estimated = percent(convergence["estimated_max_rel_rms"])
             order = "%.2f" % convergence["order"]
+        check = reference.get("cross_check")
+        if check:
+            cross_check = "%s (smooth %s)" % (percent(check["difference"]["max_rel_rms"]),
+                                              percent(check["smooth_difference"]["max_rel_rms"]))
         t = reference["timing"]
-        timing = seconds(t["total_s"] + t["coarser_s"] + t["coarsest_s"])
-    return estimated, order, timing
+        timing = seconds(t["total_s"] + t.get("coarser_s", 0) + t.get("coarsest_s", 0))
+    return estimated, order, cross_check, timing
+
+
+def describe_reference(info):
+    """How a sweep's reference was made."""
+    tracing = info.get("path_tracing")
+    if tracing:
+        return "path tracing, %s paths a point" % count(tracing["paths_per_point"])
+    return describe_settings(info["settings"])
 
 
 def reference_row(scene, sweep):
     info = sweep["reference"]
-    estimated, order, timing = reference_cells(load_reference(sweep))
+    estimated, order, cross_check, timing = reference_cells(load_reference(sweep))
     static_default = sweep["default_runs"].get("static")
     ratio = ("%.1fx" % (sweep["runs"][static_default]["error"]["max_rel_rms"] /
                         info["self_error"])
              if static_default is not None and info["self_error"] > 0 else "n/a")
     frames = info["frames"]
-    return [scene.upper(), describe_settings(info["settings"]),
+    return [scene.upper(), describe_reference(info),
             "%d (stride %d)" % (len(frames), frames[1] - frames[0]) if len(frames) > 1 else "1",
-            percent(info["self_error"]), estimated, order, ratio, timing]
+            percent(info["self_error"]), estimated, order, ratio, cross_check, timing]
 
 
 def references_table(sweeps):
-    return table(["scene", "reference settings", "frames", "self-error (max)",
+    return table(["scene", "reference", "frames", "self-error (max)",
                   "its own error, estimated", "observed order", "f-b-f default / self-error",
-                  "reference's time"], [reference_row(scene, sweep) for scene, sweep in sweeps])
-
+                  "solved reference's difference from it", "reference's time"],
+                 [reference_row(scene, sweep) for scene, sweep in sweeps])
 
 def runs_table(sweeps):
     rows = []
