@@ -77,7 +77,7 @@ SweepRun readJudgedReport(const std::string& path, const Scene& scene,
   const JsonCursor accuracy = c["accuracy"];
   const JsonCursor judgedBy = accuracy["reference"];
   const Reference& r = reference.reference;
-  if (resultSettingsKey(readSettings(judgedBy["settings"])) != resultSettingsKey(r.settings) ||
+  if (referenceKey(judgedBy) != referenceKey(r) ||
       judgedBy["frames"].value() != nlohmann::json(r.samples.frames) ||
       judgedBy["scene_hash"].string() != r.sceneHash)
     judgedBy.fail("judged against another reference than " + reference.file);

@@ -263,6 +263,23 @@ TEST_CASE("a path-traced reference judges solutions and cross-checks a solved on
   CHECK(sweep["reference"]["path_tracing"]["seed"] == 1);
   CHECK(sweep["runs"][0]["error"]["max_rel_rms"].get<double>() > 0);
   requireSuccess("compare " + quoted(swept) + " " + quoted(swept), dir);
+  // A run solved apart and collected is the same run.
+  const fs::path run = dir / "run.json", collected = dir / "collected.json";
+  requireSuccess("solve '" + kSquares + "' --mode static --eps 0.01 --min-area 0.05 --reference " +
+                     quoted(traced) + " --report " + quoted(run),
+                 dir);
+  requireSuccess("sweep '" + kSquares + "' --reference " + quoted(traced) + " --collect " +
+                     quoted(run) + " --report " + quoted(collected),
+                 dir);
+  CHECK(readJson(collected)["runs"][0]["error"] == sweep["runs"][0]["error"]);
+  // Judged against the solved reference, the run is not one of this sweep's.
+  const fs::path other = dir / "other.json";
+  requireSuccess("solve '" + kSquares + "' --mode static --eps 0.01 --min-area 0.05 --reference " +
+                     quoted(solved) + " --report " + quoted(other),
+                 dir);
+  requireBadInput(
+      "sweep '" + kSquares + "' --reference " + quoted(traced) + " --collect " + quoted(other),
+      other.string() + ":/accuracy/reference", dir);
 }
 
 TEST_CASE("strad reference refuses each method's options under the other", "[reference]") {

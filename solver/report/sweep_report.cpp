@@ -299,18 +299,25 @@ json makeSweepReport(const std::vector<SweepRun>& runs, const json& reference,
       {"run", runToJson(context.run)}};
 }
 
+std::string referenceKey(const Reference& reference) {
+  return reference.method == ReferenceMethod::PathTracing ? pathTracingKey(reference.pathTracing)
+                                                          : resultSettingsKey(reference.settings);
+}
+
+std::string referenceKey(const JsonCursor& summary) {
+  // A path-traced reference has no solver settings (summaries before it were all solved).
+  if (const auto traced = summary.find("path_tracing"))
+    return pathTracingKey(readPathTracing(*traced));
+  return resultSettingsKey(readSettings(summary["settings"]));
+}
+
 SweepReport readSweepReport(const JsonDocument& document) {
   const JsonCursor c = document.root();
   SweepReport sweep;
   sweep.scene = c["scene"].string();
   sweep.sceneHash = c["scene_hash"].string();
   const JsonCursor reference = c["reference"];
-  // A path-traced reference has no solver settings (sweeps before it were all hierarchical).
-  if (const auto traced = reference.find("path_tracing")) {
-    sweep.referenceKey = pathTracingKey(readPathTracing(*traced));
-  } else {
-    sweep.referenceKey = resultSettingsKey(readSettings(reference["settings"]));
-  }
+  sweep.referenceKey = referenceKey(reference);
   sweep.referenceSelfError = readNonNegative(reference["self_error"]);
   if (const auto converged = reference.find("converged"))
     sweep.referenceConverged = converged->boolean();

@@ -74,6 +74,12 @@ SweepReport readSweepReport(const JsonDocument& document);
 // The run's settings that change its result, as "eps=0.001 min_area=0.004 oracle=bf ...":
 // threads only changes the time.
 std::string resultSettingsKey(const SolverSettings& settings);
+
+// What a reference's values depend on, as one line: the paths of a path-traced reference
+// (pathTracingKey), the settings of a solved one (resultSettingsKey). Of a reference, or of its
+// summary in a report (referenceSummaryToJson).
+std::string referenceKey(const Reference& reference);
+std::string referenceKey(const JsonCursor& summary);
 // The mode and resultSettingsKey: a sweep holds one run of each; runs of two sweeps are matched
 // by it.
 std::string runKey(const Solution& solution);
