@@ -85,8 +85,8 @@ void addRefinementOptions(CommandLine& commandLine, SolverSettings* settings) {
   commandLine.addOption(
       "--time-basis", "NAME",
       "how a space-time element's radiosity may change over its frames: constant, or linear (a "
-      "mean and a slope; docs/formulation.md, section 8) (default " +
-          std::string(timeBasisName(settings->timeBasis)) + ")",
+      "mean and a slope; docs/formulation.md, section 8) (default linear in space-time where "
+      "something moves relative to something else, else constant)",
       [settings](const std::string& v) {
         settings->timeBasis = *timeBasisNamed(parseChoice("--time-basis", v, timeBasisNames()));
         settings->given->insert("time_basis");

@@ -28,6 +28,14 @@ struct SweepPlan {
   SolverSettings settings;  // the values of the flags that are not swept
 };
 
+// The swept time bases; without --time-basis, each mode's default.
+std::vector<std::optional<TimeBasis>> timeBasesOf(const SweepPlan& plan) {
+  if (!plan.timeBases) return {std::nullopt};
+  std::vector<std::optional<TimeBasis>> bases;
+  for (const std::string& name : *plan.timeBases) bases.push_back(timeBasisNamed(name));
+  return bases;
+}
+
 std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan& plan,
                                             const LoadedReference& reference) {
   const SolverSettings defaults;
@@ -41,15 +49,14 @@ std::vector<SweepRun> solveEveryCombination(const Scene& scene, const SweepPlan&
       for (double minArea : plan.minAreas.value_or(std::vector<double>{defaults.minArea}))
         for (const std::string& oracle :
              plan.oracles.value_or(std::vector<std::string>{defaults.oracle}))
-          for (const std::string& basis :
-               plan.timeBases.value_or(std::vector<std::string>{timeBasisName(defaults.timeBasis)}))
+          for (const std::optional<TimeBasis>& basis : timeBasesOf(plan))
             for (const std::string& clustering : plan.clusterings.value_or(
                      std::vector<std::string>{clusteringName(defaults.clustering)})) {
               SolverSettings settings = plan.settings;
               settings.eps = eps;
               settings.minArea = minArea;
               settings.oracle = oracle;
-              settings.timeBasis = *timeBasisNamed(basis);
+              settings.timeBasis = basis;
               settings.clustering = *clusteringNamed(clustering);
               // A swept setting is given, a list or not.
               if (plan.eps) settings.given->insert("eps");
@@ -176,8 +183,9 @@ int runSweepCommand(const Arguments& arguments) {
                         });
   commandLine.addOption(
       "--time-basis", "LIST",
-      "time bases to sweep, among " + commaList(timeBasisNames()) + ", each once (default " +
-          std::string(timeBasisName(SolverSettings{}.timeBasis)) + ")",
+      "time bases to sweep, among " + commaList(timeBasisNames()) +
+          ", each once (default: each mode's, linear in space-time where something moves "
+          "relative to something else, else constant)",
       [&](const std::string& v) {
         plan.timeBases = parseSweptList("--time-basis", v, among(timeBasisNames()), itself);
       });

@@ -289,7 +289,7 @@ TEST_CASE("strad solve --mode static writes a complete report that compares equa
   CHECK(json::parse(toStdout.out)["format"] == "strad-report/1");
 }
 
-TEST_CASE("strad bench runs each mode at its own default eps unless --eps gives one for both",
+TEST_CASE("strad bench runs each mode at its own default eps and time basis unless given",
           "[cli]") {
   TempDir dir;
   const fs::path reportPath = dir / "bench.json";
@@ -306,6 +306,12 @@ TEST_CASE("strad bench runs each mode at its own default eps unless --eps gives 
   CHECK(defaults["static"]["settings"]["eps"] == strad::kFrameByFrameEps);
   CHECK(defaults["spacetime"]["settings"]["eps"] == strad::kSpaceTimeEps);
   CHECK(defaults["comparison"]["same_settings"] == false);
+  // Space-time's default basis is linear where something moves; a frame's elements hold one
+  // frame, which a slope cannot tell from a constant.
+  CHECK(defaults["static"]["settings"]["time_basis"] == "constant");
+  CHECK(defaults["spacetime"]["settings"]["time_basis"] == "linear");
+  const json constant = bench(moving, "--time-basis constant");
+  CHECK(constant["spacetime"]["settings"]["time_basis"] == "constant");
   const json given = bench(moving, "--eps 0.01");
   CHECK(given["static"]["settings"]["eps"] == 0.01);
   CHECK(given["spacetime"]["settings"]["eps"] == 0.01);
@@ -313,6 +319,7 @@ TEST_CASE("strad bench runs each mode at its own default eps unless --eps gives 
   // Where nothing moves, space-time's hierarchy is a frame's: it takes frame by frame's eps.
   const json still = bench(kParallelSquares, "");
   CHECK(still["spacetime"]["settings"]["eps"] == strad::kFrameByFrameEps);
+  CHECK(still["spacetime"]["settings"]["time_basis"] == "constant");
   CHECK(still["comparison"]["same_settings"] == true);
 }
 

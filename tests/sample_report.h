@@ -11,6 +11,7 @@ inline Solution sampleSolution() {
   s.mode = Mode::FrameByFrame;
   s.frames = 2;
   s.settings.eps = 0.05;
+  s.settings.timeBasis = TimeBasis::Constant;
   s.settings.minArea = 0.004;  // as a solve records it, resolved for its scene
   s.settings.threads = 1;
   s.timing.total_s = 1.5;

@@ -24,6 +24,8 @@ Reference handMadeReference(const Scene& scene) {
   // Settings as a solve records them, the smallest area resolved for the scene.
   r.settings.eps = 0.0001;
   r.settings.minArea = 0.0005;
+  r.settings.timeBasis = r.coarserSettings.timeBasis = r.coarsestSettings.timeBasis =
+      TimeBasis::Constant;
   r.gridSpacing = 0.5;
   r.coarserSettings.eps = 0.0002;
   r.coarserSettings.minArea = 0.001;
@@ -44,13 +46,15 @@ Reference handMadeReference(const Scene& scene) {
   return r;
 }
 
-// A run of blocker-passing, at the default settings as a solve of it resolves them but eps.
+// A run of blocker-passing, at the default settings as a solve of it resolves them but eps and
+// the time basis (constant: the runs' variant is the oracle's name).
 SweepRun run(Mode mode, double eps, double seconds, double error) {
   SweepRun r;
   r.solution.mode = mode;
   const Scene scene = test::analyticScene("blocker-passing");
   r.solution.settings = resolveSettings(SolverSettings{}, mode, Placement(scene));
   r.solution.settings.eps = eps;
+  r.solution.settings.timeBasis = TimeBasis::Constant;
   r.solution.settings.threads = 1;
   r.solution.timing.total_s = seconds;
   r.solution.counts.elements = 100;
@@ -123,8 +127,9 @@ TEST_CASE("a sweep reads back as written, with its fronts and levels", "[referen
   CHECK(read.levels[3].speedup.candidateAtMost == 5);
   const nlohmann::json& json = document.json();
   CHECK(json["default_runs"]["static"] == 0);
-  // blocker-passing moves: space-time's default eps is its own.
-  CHECK(json["default_runs"]["spacetime"] == 4);
+  // blocker-passing moves: space-time's defaults are its own eps under the linear basis, which
+  // none of these runs has.
+  CHECK(!json["default_runs"].contains("spacetime"));
   CHECK(json["fronts"][1]["runs"] == nlohmann::json::array({3, 4}));
   // At 15 % every space-time run is better: its time there is at most its fastest run's 5 s,
   // so the speedup is at least (2 / 0.15) / 5 (the true one, 4x, is above).

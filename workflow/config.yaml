@@ -61,8 +61,10 @@ sweeps:
     # which bracket frame by frame's default error on every scene, with `bf` (space-time's
     # default oracle) and `bf-uniform` under both time bases. Frame by frame's eps 0.0005 alone
     # would take 6 of the 15 minutes (ACTOR 148 s, LIGHT 196 s on one thread).
+    # Against the path-traced references both fronts of ACTOR and LIGHT bracket 22 % (frame by
+    # frame 21 to 25 %, space-time 18 to 24 %).
     default:
-      error_levels: [0.15]
+      error_levels: [0.22]
       repeats: 1        # each solve timed once (a run of the full grid's repeats would not fit)
       modes:
         static:
@@ -75,9 +77,10 @@ sweeps:
           min_area: [default]
           oracle: [bf, bf-uniform]
           time_basis: [constant, linear]
-    # ACTOR's and LIGHT's fronts span about 8 to 21 % here.
+    # Its finer runs (frame by frame at eps 0.0005, space-time at 0.00025) reach below the
+    # default profile's fronts: 22 % and a step below.
     full:
-      error_levels: [0.12, 0.15]
+      error_levels: [0.2, 0.22]
       repeats: 3        # each solve's time the median of 3 runs (strad solve --repeat)
       modes:
         static:

@@ -71,7 +71,7 @@ BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings,
       rays_(std::clamp(settings.raysPerLink, 1, kSobolPoints)),
       quadratureOrder_(settings.quadratureOrder),
       timeSamples_(std::max(2, settings.timeSamples)),
-      linearTime_(settings.timeBasis == TimeBasis::Linear) {}
+      linearTime_(*settings.timeBasis == TimeBasis::Linear) {}
 
 double BfOracle::visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                                  int frame, OracleWork& work) const {

@@ -26,6 +26,11 @@ double defaultEps(Mode mode, const Placement& placement) {
 
 }  // namespace
 
+TimeBasis defaultTimeBasis(Mode mode, const Placement& placement) {
+  return mode == Mode::SpaceTime && placement.hasRelativeMotion() ? TimeBasis::Linear
+                                                                  : TimeBasis::Constant;
+}
+
 SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Placement& placement) {
   const double total = totalArea(placement.scene());
   SolverSettings resolved = given;
@@ -34,6 +39,7 @@ SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Pla
   else
     resolved.minArea = given.minAreaFraction * total;
   if (!resolved.eps) resolved.eps = defaultEps(mode, placement);
+  if (!resolved.timeBasis) resolved.timeBasis = defaultTimeBasis(mode, placement);
   // Windows only where something moves: without relative motion the whole animation costs
   // what a frame costs, and each window would cost it again.
   if (mode == Mode::SpaceTime)

@@ -57,7 +57,8 @@ struct SolverSettings {
   int timeSamples = 4;      // frames sampled per link where its form factor may vary in time
   // How an element's radiosity may change over its frames (hr/time_basis.h): constant, or a
   // mean and a slope. Only space-time elements of more than one frame can tell them apart.
-  TimeBasis timeBasis = TimeBasis::Constant;
+  // Unset: the mode's default (resolveSettings, defaultTimeBasis).
+  std::optional<TimeBasis> timeBasis;
   // Whether links start at the top of a tree of clusters over the faces (hr/cluster_tree.h),
   // or between every pair of faces that may see each other.
   Clustering clustering = Clustering::Off;
@@ -84,11 +85,18 @@ class Placement;
 // solver, the oracle and the report: eps the one given, else the mode's default; minArea and
 // minAreaFraction both set, the one given and the other derived from the scene's total area.
 // Space-time's default eps is kSpaceTimeEps where something moves relative to something else,
+// and its default time basis linear (defaultTimeBasis),
 // and its window then the one resolvedWindowFrames gives (hr/frame_windows.h); frame by frame
 // keeps the window given, which it does not read. With no relative motion nothing splits in
 // time, the hierarchy is a frame's and so is its error at any eps: space-time takes frame by
 // frame's eps and one window, and costs what a frame costs.
 SolverSettings resolveSettings(const SolverSettings& given, Mode mode, const Placement& placement);
+
+// The time basis a run of `mode` takes when none is given: linear in space-time where something
+// moves relative to something else (docs/oracles.md, "The time basis": closer to the reference,
+// with less flicker, on every swept scene); constant otherwise, where every element holds one
+// frame (frame by frame) or nothing splits in time (nothing moves), and a slope is only cost.
+TimeBasis defaultTimeBasis(Mode mode, const Placement& placement);
 
 // The report keys of the settings that took their defaults (none given): the built-in value, the
 // mode's eps, or a value derived from one (min_area from the default min_area_fraction). Empty

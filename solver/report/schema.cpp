@@ -19,8 +19,8 @@ nlohmann::json valueToJson(const V& value) {
 nlohmann::json valueToJson(const std::optional<double>& value) {
   return value.value();
 }
-nlohmann::json valueToJson(TimeBasis basis) {
-  return timeBasisName(basis);
+nlohmann::json valueToJson(const std::optional<TimeBasis>& basis) {
+  return timeBasisName(basis.value());
 }
 nlohmann::json valueToJson(Clustering clustering) {
   return clusteringName(clustering);
@@ -58,8 +58,10 @@ void readNamed(const JsonCursor& c, E& x, std::optional<E> (*named)(std::string_
     c.fail("is \"" + c.string() + "\", not " + what + " (known: " + commaList(names()) + ")");
   x = *value;
 }
-void read(const JsonCursor& c, TimeBasis& x) {
-  readNamed(c, x, timeBasisNamed, timeBasisNames, "a time basis");
+void read(const JsonCursor& c, std::optional<TimeBasis>& x) {
+  TimeBasis basis;
+  readNamed(c, basis, timeBasisNamed, timeBasisNames, "a time basis");
+  x = basis;
 }
 void read(const JsonCursor& c, Clustering& x) {
   readNamed(c, x, clusteringNamed, clusteringNames, "a clustering");
@@ -68,8 +70,8 @@ void read(const JsonCursor& c, Clustering& x) {
 struct Reader {
   const JsonCursor& c;
   // The settings named by an enum, the window and the memo's budget came after the first
-  // reports, which had their defaults: the constant time basis, no clusters, the whole
-  // animation in one window, a memo that never reached the default budget.
+  // reports, which had their defaults then: the constant time basis (read below), no clusters,
+  // the whole animation in one window, a memo that never reached the default budget.
   template <typename V>
   void operator()(const char* key, V& value) const {
     const std::string_view k(key);
@@ -78,6 +80,10 @@ struct Reader {
     } else {
       read(c[key], value);
     }
+  }
+  void operator()(const char* key, std::optional<TimeBasis>& value) const {
+    value = TimeBasis::Constant;
+    if (const auto found = c.find(key)) read(*found, value);
   }
 };
 
