@@ -29,7 +29,7 @@ struct OracleCase {
 
   LinkEstimate estimate(TimeSampling sampling, const Hierarchy& h, uint32_t receiver,
                         uint32_t sender) const {
-    const BfOracle oracle(visibility, SolverSettings{}, BfOptions{"test", sampling});
+    const BfOracle oracle(visibility, test::constantBasisSettings(), BfOptions{"test", sampling});
     OracleWork work;
     return oracle.estimate(h, receiver, sender, work);
   }

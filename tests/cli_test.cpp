@@ -312,6 +312,12 @@ TEST_CASE("strad bench runs each mode at its own default eps and time basis unle
   CHECK(defaults["spacetime"]["settings"]["time_basis"] == "linear");
   const json constant = bench(moving, "--time-basis constant");
   CHECK(constant["spacetime"]["settings"]["time_basis"] == "constant");
+  // The default is the linear basis in full, the oracle's line fits with it: the same solve as
+  // when it is given.
+  const json linear = bench(moving, "--time-basis linear");
+  CHECK(linear["spacetime"]["counts"] == defaults["spacetime"]["counts"]);
+  CHECK(linear["spacetime"]["objects"] == defaults["spacetime"]["objects"]);
+  CHECK(constant["spacetime"]["counts"] != defaults["spacetime"]["counts"]);
   const json given = bench(moving, "--eps 0.01");
   CHECK(given["static"]["settings"]["eps"] == 0.01);
   CHECK(given["spacetime"]["settings"]["eps"] == 0.01);

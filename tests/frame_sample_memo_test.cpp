@@ -96,7 +96,7 @@ struct MemoCase {
       : scene(test::analyticScene(name)),
         placement(scene),
         visibility(placement),
-        oracle(visibility, SolverSettings{}) {}
+        oracle(visibility, test::constantBasisSettings()) {}
 
   LinkEstimate estimate(const Hierarchy& h, uint32_t receiver, uint32_t sender,
                         FrameSampleMemo* memo, uint64_t* reused = nullptr) const {

@@ -118,7 +118,7 @@ TEST_CASE("every registered oracle is made by its name, and an unknown name list
   const Scene scene = test::analyticScene("parallel-squares");
   const Placement placement(scene);
   const Visibility visibility(placement);
-  const SolverSettings settings;
+  const SolverSettings settings = resolveSettings(SolverSettings{}, Mode::SpaceTime, placement);
   const std::vector<std::string> names = knownOracleNames();
   CHECK(names.size() == oracleRegistry().size());
   for (const std::string& name : names)

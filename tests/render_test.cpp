@@ -276,6 +276,9 @@ TEST_CASE("render: a space-time hierarchy at each frame, the receiver moving", "
       .quad(receiver, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}, {0, 1, 0});
   SolverSettings settings;
   settings.eps = 0.002;
+  // Constant leaves, so that each pixel shows its leaf's value (the linear basis's line at the
+  // frame is radiosity_lookup_test's).
+  settings.timeBasis = TimeBasis::Constant;
   const Scene scene = builder.build();
   const SolveSetup setup(scene, settings);
   HierarchicalSolver solver(setup.placement(), setup.oracle(), setup.settings(Mode::SpaceTime),

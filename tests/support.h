@@ -11,6 +11,7 @@
 #include <string>
 
 #include "solver/hr/mode.h"
+#include "solver/hr/settings.h"
 #include "solver/scene/scene_loader.h"
 
 namespace strad {
@@ -23,6 +24,14 @@ inline std::ostream& operator<<(std::ostream& out, Mode mode) {
 }  // namespace strad
 
 namespace strad::test {
+
+// Default settings under the constant time basis, for an oracle made by hand: it reads the
+// basis, which only resolveSettings chooses otherwise.
+inline SolverSettings constantBasisSettings() {
+  SolverSettings settings;
+  settings.timeBasis = TimeBasis::Constant;
+  return settings;
+}
 
 // A fresh directory per test case, removed at the end.
 class TempDir {

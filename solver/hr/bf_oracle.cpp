@@ -71,7 +71,7 @@ BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings,
       rays_(std::clamp(settings.raysPerLink, 1, kSobolPoints)),
       quadratureOrder_(settings.quadratureOrder),
       timeSamples_(std::max(2, settings.timeSamples)),
-      linearTime_(*settings.timeBasis == TimeBasis::Linear) {}
+      linearTime_(settings.timeBasis.value() == TimeBasis::Linear) {}
 
 double BfOracle::visibleFraction(const Pair& pair, const Polygon& receiver, const Polygon& sender,
                                  int frame, OracleWork& work) const {
@@ -288,6 +288,8 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   StaticPolygons fixed;
   thread_local TimeFit fit;
   fit.clear();
+  const int overlap = end - begin;
+  const bool fitLine = linearTime_ && overlap > 1;
   const auto sample = [&](int k, const FitFrames& frames) {
     const FrameSample e = sampleAt(pair, k, fixed, work);
     sum += frames.weight * e.formFactor;
@@ -296,10 +298,9 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
     hi = std::max(hi, e.formFactor);
     unoccluded = std::max(unoccluded, e.unoccluded);
     ++samples;
-    // Only a line needs the samples kept.
-    if (linearTime_) fit.add(e.formFactor, frames);
+    // Only a line needs the samples kept: one shared frame has its value.
+    if (fitLine) fit.add(e.formFactor, frames);
   };
-  const int overlap = end - begin;
   // One shared frame (the frame-by-frame baseline's every link) needs no sampling in time.
   if (overlap == 1) {
     sample(begin, FitFrames::at(begin, 1.0));
@@ -311,7 +312,7 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
       lo = 1, hi = 0, sum = 0, samples = 0;
       fit.clear();
       const FitFrames away = forEachFacingFrame(pair, begin, end, sample);
-      if (linearTime_) fit.add(0.0, away);
+      if (fitLine) fit.add(0.0, away);
       if (samples > 0 && samples < overlap) lo = 0;  // the pair faces away at some frame
     }
   }
@@ -321,7 +322,7 @@ LinkEstimate BfOracle::estimate(const Hierarchy& hierarchy, uint32_t receiver, u
   // Under the linear basis the form factor is the fitted line's, and the error over time what
   // the line leaves (docs/formulation.md 8.5).
   TimeFit::Line line{sum, 0.0};  // one shared frame: its value
-  if (linearTime_ && overlap > 1) {
+  if (fitLine) {
     line = fit.fit(shared.centre());
     total.formFactor = overlap * line.atCentre / r.frameCount();
     total.formFactorSlope = line.slope;

@@ -21,15 +21,16 @@ static_assert(kModes[size_t(Mode::FrameByFrame)] == Mode::FrameByFrame &&
 
 }  // namespace
 
-// The oracle reads only what both modes share (rays, quadrature, time samples): either mode's
-// settings make the same one.
+// The oracle reads what both modes share (rays, quadrature, time samples) and the time basis,
+// which only elements of more than one frame can tell apart: space-time's settings make it, and
+// frame by frame's one-frame links are estimated the same under either basis, to the bit.
 SolveSetup::SolveSetup(const Scene& scene, const SolverSettings& given)
     : scene_(fittingMemoryCap(scene, given)),
       placement_(scene),
       settings_{resolveSettings(given, Mode::FrameByFrame, placement_),
                 resolveSettings(given, Mode::SpaceTime, placement_)},
       visibility_(placement_),
-      oracle_(makeOracle(given.oracle, visibility_, settings(Mode::FrameByFrame))),
+      oracle_(makeOracle(given.oracle, visibility_, settings(Mode::SpaceTime))),
       buildSeconds_(secondsSince(start_)) {}
 
 }  // namespace strad

@@ -12,7 +12,7 @@ SolveState::SolveState(const Placement& placement, const Oracle& oracle, SolverS
                        FrameWindow window)
     : oracle(oracle),
       settings(std::move(settings)),
-      hierarchy(placement, window, *this->settings.timeBasis, this->settings.clustering) {
+      hierarchy(placement, window, this->settings.timeBasis.value(), this->settings.clustering) {
   if (!this->settings.eps) throw std::logic_error("SolveState: settings not resolved (no eps)");
   const Scene& scene = placement.scene();
   for (uint32_t f = 0; f < scene.faces.size(); ++f) {
