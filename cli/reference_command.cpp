@@ -53,6 +53,17 @@ std::vector<int> referenceFrames(const Scene& scene, int stride) {
   return frames;
 }
 
+// What a reference of either method says of its scene and its grid.
+Reference referenceOf(const Scene& scene, const ReferencePlan& plan) {
+  Reference r;
+  r.scene = scene.name;
+  r.sceneHash = scene.contentHash;
+  r.animationFrames = scene.animation.frames;
+  r.method = plan.method;
+  r.gridSpacing = plan.gridSpacing;
+  return r;
+}
+
 // The frame-by-frame solve of `frames` at `settings`, sampled on `grid`; adds to *seconds and
 // clears *converged when a frame did not converge.
 GridFrames solveReferenceFrames(const Scene& scene, const SolverSettings& settings,
@@ -117,13 +128,9 @@ void checkCoarsestSettings(const SolverSettings& resolved, double factor) {
 }
 
 Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
-  Reference r;
-  r.scene = scene.name;
-  r.sceneHash = scene.contentHash;
-  r.animationFrames = scene.animation.frames;
+  Reference r = referenceOf(scene, plan);
   r.settings = resolveSettings(plan.settings, Mode::FrameByFrame, Placement(scene));
   checkCoarsestSettings(r.settings, plan.coarserFactor);
-  r.gridSpacing = plan.gridSpacing;
   r.coarserSettings = coarsened(r.settings, plan.coarserFactor);
   r.coarsestSettings = coarsened(r.coarserSettings, plan.coarserFactor);
   const std::vector<int> frames = referenceFrames(scene, plan.stride);
@@ -163,13 +170,8 @@ Reference computeReference(const Scene& scene, const ReferencePlan& plan) {
 // Path tracing at every reference frame (analysis/path_traced_grid.h), its standard error
 // as the self-error.
 Reference computePathTracedReference(const Scene& scene, const ReferencePlan& plan) {
-  Reference r;
-  r.scene = scene.name;
-  r.sceneHash = scene.contentHash;
-  r.animationFrames = scene.animation.frames;
-  r.method = ReferenceMethod::PathTracing;
+  Reference r = referenceOf(scene, plan);
   r.pathTracing = plan.pathTracing;
-  r.gridSpacing = plan.gridSpacing;
   r.samples.frames = referenceFrames(scene, plan.stride);
   // Held at once, per point and frame: the estimate and its standard error, and the estimate
   // again as JSON numbers and as text (as computeReference counts them).
@@ -182,31 +184,25 @@ Reference computePathTracedReference(const Scene& scene, const ReferencePlan& pl
   const Placement placement(scene);
   const Visibility visibility(placement);
   const GridPathTracer tracer(visibility, grid);
-  std::vector<std::vector<Rgb>> noise;
+  // The estimates plus their standard errors, judged against the estimates over the
+  // non-emitting points: the noise relative to them.
+  std::vector<std::vector<Rgb>> plusNoise;
   {
     ProgressBar bar;
     const int total = int(r.samples.frames.size());
     for (int k : r.samples.frames) {
-      const int done = int(noise.size());
+      const int done = int(plusNoise.size());
       bar.update(ProgressReport{.frameBegin = done, .frameEnd = done + 1, .frames = total});
       PathTracedFrame traced = tracer.trace(k, plan.pathTracing);
+      for (size_t i = 0; i < traced.standardError.size(); ++i)
+        traced.standardError[i] += traced.radiosity[i];
       r.samples.radiosity.push_back(std::move(traced.radiosity));
-      noise.push_back(std::move(traced.standardError));
+      plusNoise.push_back(std::move(traced.standardError));
     }
   }
   r.solveSeconds = secondsSince(start);
   r.samples.smooth = r.samples.radiosity;
-  // The estimates against themselves plus their standard errors: the noise relative to them.
-  std::vector<double> perFrame;
-  for (size_t j = 0; j < noise.size(); ++j) {
-    RelativeRms rms;
-    for (size_t i = 0; i < grid.points().size(); ++i)
-      if (!grid.points()[i].emits)
-        rms.add(grid.points()[i].weight, r.samples.radiosity[j][i],
-                r.samples.radiosity[j][i] + noise[j][i]);
-    perFrame.push_back(rms.value());
-  }
-  r.selfError = RadiosityDifference::of(std::move(perFrame));
+  r.selfError = grid.relativeRms(r.samples.radiosity, plusNoise, false);
   r.smoothSelfError = r.selfError;
   return r;
 }

@@ -244,6 +244,8 @@ TEST_CASE(
       "solve " + scene + " --mode static --clustering isotropic", "--clustering", dir);
   CHECK(bad.err.find("known: off, oriented") != std::string::npos);
   SolverSettings settings = clustered();
+  // A run's settings as its report holds them, the time basis resolved.
+  settings.timeBasis = TimeBasis::Constant;
   CHECK(refinementVariant(settings) == "bf+clusters");
   settings.timeBasis = TimeBasis::Linear;
   CHECK(refinementVariant(settings) == "bf+linear+clusters");

@@ -168,8 +168,8 @@ std::string runKey(const Solution& solution) {
 
 std::string refinementVariant(const SolverSettings& settings) {
   std::string variant = settings.oracle;
-  if (*settings.timeBasis != TimeBasis::Constant)
-    variant += "+" + std::string(timeBasisName(*settings.timeBasis));
+  if (settings.timeBasis.value() != TimeBasis::Constant)
+    variant += "+" + std::string(timeBasisName(settings.timeBasis.value()));
   if (settings.clustering != Clustering::Off) variant += "+clusters";
   return variant;
 }
