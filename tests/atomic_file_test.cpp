@@ -69,6 +69,28 @@ TEST_CASE("/dev/null is written through, never replaced", "[output]") {
   CHECK_NOTHROW(checkWritable("/dev/null"));
 }
 
+TEST_CASE("a file written in parts appears whole at commit, or not at all", "[output]") {
+  const TempDir dir;
+  const fs::path file = dir.path() / "solution.bin";
+  writeFile(file, "old");
+  {
+    AtomicFileWriter parts(file);
+    parts.write("new ");
+    parts.write("parts");
+    CHECK(readFile(file) == "old");
+    CHECK(entryCount(dir.path()) == 2);  // the file and its temporary beside it
+    parts.commit();
+    CHECK_THROWS_AS(parts.write("more"), std::logic_error);
+  }
+  CHECK(readFile(file) == "new parts");
+  {
+    AtomicFileWriter abandoned(file);
+    abandoned.write("lost");
+  }
+  CHECK(readFile(file) == "new parts");
+  CHECK(entryCount(dir.path()) == 1);
+}
+
 TEST_CASE("symlinks are followed to the file at the end of the chain, and stay links", "[output]") {
   const TempDir dir;
   fs::create_directory(dir / "real");

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "solver/util/error.h"
 #include "solver/util/fd_io.h"
@@ -51,15 +52,6 @@ void syncDirectory(const std::filesystem::path& directory) {
   if (fd < 0) return;
   ::fsync(fd);
   ::close(fd);
-}
-
-// A device or a FIFO: opened and written as it is.
-void writeThrough(const std::filesystem::path& path, std::string_view bytes) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path.string(), "cannot open for writing: " + errnoText());
-  int error = writeAll(fd, bytes);
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) throwWriteFailure(path.string(), error);
 }
 
 // The names a temporary file beside `destination` tries, in turn: the destination's name (its
@@ -119,11 +111,11 @@ class TemporaryFile {
   TemporaryFile(const TemporaryFile&) = delete;
   TemporaryFile& operator=(const TemporaryFile&) = delete;
 
-  // Writes, syncs and closes the file, then renames it to `destination`; returns 0, or the
-  // errno of the step that failed.
-  int replace(const std::filesystem::path& destination, std::string_view bytes) {
-    int error = writeAll(fd_, bytes);
-    if (error == 0 && ::fsync(fd_) != 0) error = errno;
+  int fd() const { return fd_; }
+  // Syncs and closes the file, then renames it to `destination`; returns 0, or the errno of the
+  // step that failed.
+  int commit(const std::filesystem::path& destination) {
+    int error = ::fsync(fd_) != 0 ? errno : 0;
     if (::close(fd_) != 0 && error == 0) error = errno;
     fd_ = -1;
     if (error == 0 && ::rename(path_.c_str(), destination.c_str()) != 0) error = errno;
@@ -137,16 +129,6 @@ class TemporaryFile {
   bool renamed_ = false;
   std::optional<RemoveOnSignal> removeOnSignal_;
 };
-
-void replaceRegularFile(const std::filesystem::path& destination, std::string_view bytes,
-                        const std::string& shownName) {
-  {
-    TemporaryFile temporary(destination, shownName);
-    if (const int error = temporary.replace(destination, bytes))
-      throwWriteFailure(shownName, error);
-  }
-  syncDirectory(directoryOf(destination));
-}
 
 // Where a write to `path` lands: the file at the end of its chain of symlinks (the path
 // itself when it is not a symlink), so that the links stay links.
@@ -166,16 +148,56 @@ std::filesystem::path followSymlinks(const std::filesystem::path& path) {
 
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
+// The temporary file beside the destination, or for a device or a FIFO the destination itself.
+struct AtomicFileWriter::Output {
+  std::filesystem::path destination;  // the file at the end of the path's symlinks
+  std::optional<TemporaryFile> temporary;
+  int throughFd = -1;
+  int fd() const { return temporary ? temporary->fd() : throughFd; }
+};
+
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path)
+    : shownName_(path.string()), output_(std::make_unique<Output>()) {
   std::error_code error;
   const std::filesystem::file_status status = std::filesystem::status(path, error);
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-    if (std::filesystem::is_directory(status)) throw InputError(path.string(), "is a directory");
-    writeThrough(path, bytes);
+    if (std::filesystem::is_directory(status)) throw InputError(shownName_, "is a directory");
+    output_->throughFd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (output_->throughFd < 0)
+      throw InputError(shownName_, "cannot open for writing: " + errnoText());
     return;
   }
   // A symlink's target is replaced, in the target's directory, so the link stays a link.
-  replaceRegularFile(followSymlinks(path), bytes, path.string());
+  output_->destination = followSymlinks(path);
+  output_->temporary.emplace(output_->destination, shownName_);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (output_ && output_->throughFd >= 0) ::close(output_->throughFd);
+}
+
+void AtomicFileWriter::write(std::string_view bytes) {
+  if (!output_) throw std::logic_error("writing to a committed file");
+  if (const int error = writeAll(output_->fd(), bytes)) throwWriteFailure(shownName_, error);
+}
+
+void AtomicFileWriter::commit() {
+  if (!output_) throw std::logic_error("committing a file twice");
+  const std::unique_ptr<Output> output = std::move(output_);
+  if (!output->temporary) {
+    const int fd = std::exchange(output->throughFd, -1);
+    if (::close(fd) != 0) throwWriteFailure(shownName_, errno);
+    return;
+  }
+  if (const int error = output->temporary->commit(output->destination))
+    throwWriteFailure(shownName_, error);
+  syncDirectory(directoryOf(output->destination));
+}
+
+void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes) {
+  AtomicFileWriter file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 void writeStdout(std::string_view bytes) {

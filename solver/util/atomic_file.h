@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -18,6 +20,25 @@ namespace strad {
 // (ENOSPC, EDQUOT, EFBIG: a full disk or quota, the file size limit), else InputError(path,
 // reason).
 void writeFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+
+// The same, written in parts: for an output too large to hold in memory first (a solution
+// file). Nothing is at `path` until commit() (for a regular file); a writer destroyed without
+// it leaves the old file as it was. Throws as writeFileAtomically, each at the step that fails.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(const std::filesystem::path& path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view bytes);
+  void commit();
+
+ private:
+  struct Output;
+  std::string shownName_;
+  std::unique_ptr<Output> output_;  // none once committed
+};
 
 // Writes `bytes` to stdout (after what std::cout holds) and flushes it. Throws as a write to a
 // file does: ResourceError when stdout has no room (a full disk, /dev/full, the file size
