@@ -52,7 +52,8 @@ LoadedReference::LoadedReference(const std::string& path, const Scene& scene,
                  "says \"converged\": false under \"reference\"\n";
 }
 
-JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference) {
+JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference,
+                           const SolutionObserver& also) {
   GridFrameSampler sampler(reference.grid, reference.reference.samples.frames);
   TemporalJumps jumps(reference.grid, reference.reference.samples.frames);
   double jumpSeconds = 0;
@@ -63,6 +64,7 @@ JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedRefer
         const auto start = Clock::now();
         jumps.observe(solver.hierarchy(), window);
         jumpSeconds += secondsSince(start);
+        if (also) also(solver, window);
       });
   judged.accuracy =
       errorAgainstReference(reference.grid, reference.reference.samples, sampler.finish());

@@ -46,7 +46,9 @@ inline constexpr double kReferenceMargin = 2;
 void warnIfReferenceTooCoarse(double error, const LoadedReference& reference,
                               const std::string& run);
 
-JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference);
+// `also` hears each converged hierarchy after the judging has.
+JudgedSolution solveJudged(const SolveSetup& setup, Mode mode, const LoadedReference& reference,
+                           const SolutionObserver& also = {});
 
 inline Solution& solutionOf(Solution& run) {
   return run;

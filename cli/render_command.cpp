@@ -1,6 +1,7 @@
 // strad render SCENE --mode static|spacetime|--side-by-side (--frame K[,A-B...] --out FILE.png
 //   | --movie FILE.png|FILE.mp4 [--frame ...]) [--smooth] [--continuous-time] [--width W
-//   --height H] [--exposure X] [--difference-scale X] [settings]: the solution at frame K seen
+//   --height H] [--exposure X] [--difference-scale X] [--solution FILE[,FILE] | settings]: the
+//   solution at frame K (solved, or read from strad solve --save-solution's files) seen
 // from the scene's camera, written as an 8-bit sRGB PNG, or the frames in order as one movie;
 // with --side-by-side, both modes' renderings and their difference in one image (the paper's
 // Fig. 4). Several frames share one solve, which matters for space-time: it solves the whole
@@ -24,6 +25,7 @@
 #include "solver/render/pinhole_camera.h"
 #include "solver/render/renderer.h"
 #include "solver/report/report.h"
+#include "solver/report/solution_file.h"
 #include "solver/scene/scene_loader.h"
 #include "solver/util/atomic_file.h"
 #include "solver/util/error.h"
@@ -123,12 +125,42 @@ class Mp4Movie : public FrameSink {
   FfmpegVideo video_;
 };
 
+// A frame as rendered from the hierarchies that answer it: one mode's (the other null), or with
+// both, frame by frame | space-time | their difference.
+Image frameImage(const Hierarchy* frameByFrame, const Hierarchy* spaceTime, const Camera& camera,
+                 int frame, const RenderSettings& render, float differenceScale) {
+  Image image;
+  if (frameByFrame) image = renderRadiosity(*frameByFrame, camera, frame, render);
+  if (!spaceTime) return image;
+  Image spaceTimeImage = renderRadiosity(*spaceTime, camera, frame, render);
+  return frameByFrame ? composeSideBySide(image, spaceTimeImage, differenceScale) : spaceTimeImage;
+}
+
+// --solution's files, opened for `placement`'s scene and put by mode: one file whose mode is
+// the rendering's, or with --side-by-side one of each mode.
+std::array<std::unique_ptr<SolutionFile>, kModes.size()> openSolutions(
+    const std::vector<std::string>& paths, const Placement& placement, bool sideBySide,
+    uint64_t maxMemoryBytes) {
+  std::array<std::unique_ptr<SolutionFile>, kModes.size()> byMode;
+  for (const std::string& path : paths) {
+    auto file = std::make_unique<SolutionFile>(path, placement, maxMemoryBytes);
+    std::unique_ptr<SolutionFile>& slot = byMode[size_t(file->mode())];
+    if (slot)
+      throw InputError("--solution", slot->path() + " and " + path + " are both " +
+                                         modeName(file->mode()) +
+                                         " solutions: --side-by-side takes one of each mode");
+    slot = std::move(file);
+  }
+  return byMode;
+}
+
 }  // namespace
 
 int runRenderCommand(const Arguments& arguments) {
   std::string scenePath, destination, movie;
   std::optional<Mode> mode;
   std::vector<int> frames;
+  std::vector<std::string> solutionPaths;
   float exposure = 1.0f, differenceScale = 4.0f;
   bool sideBySide = false;
   RenderSettings render;
@@ -143,7 +175,7 @@ int runRenderCommand(const Arguments& arguments) {
       "--side-by-side solves both and writes static | spacetime | their difference in one\n"
       "image, as the paper's Fig. 4. Several frames share one space-time solve. --movie writes\n"
       "the frames in order as one movie, on one colour scale (the exposure), each shown for\n"
-      "the scene's duration / frames.");
+      "the scene's duration / frames. --solution renders saved solutions instead of solving.");
   commandLine.addPositional("SCENE", "the scene file (strad-scene/1 JSON), with a camera",
                             &scenePath);
   addModeOption(commandLine, &mode);
@@ -212,12 +244,31 @@ int runRenderCommand(const Arguments& arguments) {
                         [&exposure](const std::string& v) {
                           exposure = float(parsePositiveNumber("--exposure", v));
                         });
+  commandLine.addOption(
+      "--solution", "FILE[,FILE]",
+      "render the solution in FILE (strad solve --save-solution) instead of solving: its mode "
+      "is the file's, its settings too; with --side-by-side, two files, one of each mode",
+      [&solutionPaths](const std::string& v) {
+        solutionPaths = parseList("--solution", v,
+                                  [](const std::string&, const std::string& item) { return item; });
+      });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
   if (sideBySide && mode)
     throw InputError("--mode", "not with --side-by-side, which renders both modes");
-  if (!sideBySide && !mode)
+  if (!solutionPaths.empty()) {
+    if (mode) throw InputError("--mode", "not with --solution: the file says its mode");
+    if (solutionPaths.size() != (sideBySide ? 2u : 1u))
+      throw InputError("--solution", sideBySide ? "needs two files with --side-by-side, one of "
+                                                  "each mode"
+                                                : "takes one file (two with --side-by-side)");
+    for (const std::string& key : *settings.given)
+      if (key != "threads")
+        throw InputError("--solution", "solves nothing, but a solver setting (" + key +
+                                           ") was given: the file's are its solve's");
+  } else if (!sideBySide && !mode) {
     throw InputError("--mode", "missing (static or spacetime, or --side-by-side)");
+  }
   if (!movie.empty() && !destination.empty())
     throw InputError("--out", "not with --movie, which writes the frames as one file");
   if (movie.empty()) {
@@ -277,6 +328,22 @@ int runRenderCommand(const Arguments& arguments) {
   else
     sink = std::make_unique<Mp4Movie>(movie, imageWidth, render.height, ms);
   const ThreadLimit threads(settings.threads);
+  if (!solutionPaths.empty()) {
+    const Placement placement(scene);
+    const auto solutions =
+        openSolutions(solutionPaths, placement, sideBySide, settings.maxMemoryBytes);
+    const auto hierarchyAt = [&](Mode m, int frame) -> const Hierarchy* {
+      SolutionFile* file = solutions[size_t(m)].get();
+      return file ? &file->hierarchyAt(frame) : nullptr;
+    };
+    for (int frame : frames)
+      sink->add(frame, toneMap(frameImage(hierarchyAt(Mode::FrameByFrame, frame),
+                                          hierarchyAt(Mode::SpaceTime, frame), *scene.camera, frame,
+                                          render, differenceScale),
+                               exposure));
+    sink->finish();
+    return 0;
+  }
   const SolveSetup setup(scene, settings);
   const bool solvesSpaceTime = sideBySide || mode == Mode::SpaceTime;
   // Windows are solved in order, and each renders its own frames.
@@ -290,17 +357,12 @@ int runRenderCommand(const Arguments& arguments) {
   const auto renderFrames = [&](const HierarchicalSolver* spaceTime, FrameWindow window) {
     for (int frame : frames) {
       if (frame < window.begin || frame >= window.end) continue;
-      Image image;
-      if (!spaceTime || sideBySide)
-        image =
-            renderRadiosity(solveOneFrame(setup, frame)->hierarchy(), *scene.camera, frame, render);
-      if (spaceTime) {
-        Image spaceTimeImage =
-            renderRadiosity(spaceTime->hierarchy(), *scene.camera, frame, render);
-        image = sideBySide ? composeSideBySide(image, spaceTimeImage, differenceScale)
-                           : std::move(spaceTimeImage);
-      }
-      sink->add(frame, toneMap(image, exposure));
+      std::unique_ptr<HierarchicalSolver> frameByFrame;
+      if (!spaceTime || sideBySide) frameByFrame = solveOneFrame(setup, frame);
+      sink->add(frame, toneMap(frameImage(frameByFrame ? &frameByFrame->hierarchy() : nullptr,
+                                          spaceTime ? &spaceTime->hierarchy() : nullptr,
+                                          *scene.camera, frame, render, differenceScale),
+                               exposure));
     }
   };
   if (solvesSpaceTime)

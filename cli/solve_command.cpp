@@ -3,6 +3,7 @@
 #include "cli/commands.h"
 #include "cli/judged_solve.h"
 #include "cli/solver_options.h"
+#include "solver/report/solution_file.h"
 #include "solver/report/sweep_report.h"
 #include "solver/util/error.h"
 
@@ -16,7 +17,7 @@ constexpr int kMaxRepeats = 100;
 }  // namespace
 
 int runSolveCommand(const Arguments& arguments) {
-  std::string scenePath, destination = "-", referencePath;
+  std::string scenePath, destination = "-", referencePath, solutionPath;
   std::optional<Mode> mode;
   int repeats = 1;
   SolverSettings settings;
@@ -39,25 +40,52 @@ int runSolveCommand(const Arguments& arguments) {
       "run's in timing.repeat_total_s: the numbers are the same at each run, "
       "the times are not (1 to 100; default 1)",
       [&repeats](const std::string& v) { repeats = parseInteger("--repeat", v, 1, kMaxRepeats); });
+  commandLine.addOption("--save-solution", "FILE",
+                        "also write the solution itself, every hierarchy it converged to, as a "
+                        "strad-solution/1 file that `strad render --solution FILE` renders "
+                        "without solving again (whole or not at all; with --repeat, the first "
+                        "run's, as every run's is the same)",
+                        [&solutionPath](const std::string& v) {
+                          if (v.empty() || v == "-")
+                            throw InputError("--save-solution", "needs a file name");
+                          solutionPath = v;
+                        });
   addSolverOptions(commandLine, &settings);
   if (!commandLine.parse(arguments)) return 0;
   if (!mode) throw InputError("--mode", "missing (static or spacetime)");
   if (!referencePath.empty()) refuseInputAsReport(destination, {referencePath});
+  if (!solutionPath.empty()) {
+    checkReportDestination(solutionPath);
+    if (destination == solutionPath)
+      throw InputError("--save-solution", "is the report's file: give each its own");
+    if (!referencePath.empty()) refuseInputAsReport(solutionPath, {referencePath});
+  }
   solveAndReport(
       scenePath, settings, destination, 1, [&](const Scene& scene, const ReportContext& context) {
-        if (referencePath.empty()) {
-          const SolveSetup setup(scene, settings);
-          const Solution solution = medianRun(repeats, [&] { return solveInMode(setup, *mode); });
-          return makeSolveReport(solution, scene, context);
-        }
+        if (!solutionPath.empty()) checkNotAnInput(solutionPath, scene.sourceFiles);
         // Read before solving: a bad reference must not cost a solve.
-        const LoadedReference reference(referencePath, scene, settings);
+        std::optional<LoadedReference> reference;
+        if (!referencePath.empty()) reference.emplace(referencePath, scene, settings);
         const SolveSetup setup(scene, settings);
-        const JudgedSolution judged =
-            medianRun(repeats, [&] { return solveJudged(setup, *mode, reference); });
+        std::optional<SolutionWriter> saved;
+        if (!solutionPath.empty()) saved.emplace(solutionPath, scene, *mode, setup.settings(*mode));
+        // Only the first run saves its hierarchies.
+        SolutionObserver save;
+        if (saved)
+          save = [&](const HierarchicalSolver& solver, FrameWindow) {
+            saved->add(solver.hierarchy());
+          };
+        const auto run = [&] {
+          const SolutionObserver observer = std::exchange(save, {});
+          return reference ? solveJudged(setup, *mode, *reference, observer)
+                           : JudgedSolution{solveInMode(setup, *mode, observer), {}, 0};
+        };
+        const JudgedSolution judged = medianRun(repeats, run);
+        if (saved) saved->commit();
         nlohmann::json report = makeSolveReport(judged.solution, scene, context);
-        report["accuracy"] =
-            accuracyToJson(judged.accuracy, reference.summary, judged.evaluationSeconds);
+        if (reference)
+          report["accuracy"] =
+              accuracyToJson(judged.accuracy, reference->summary, judged.evaluationSeconds);
         return report;
       });
   return 0;

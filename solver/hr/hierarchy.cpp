@@ -134,12 +134,12 @@ namespace {
 struct SpacePath {
   uint32_t face = 0;
   int levels = 0;
-  uint8_t child[64];
+  uint8_t child[Hierarchy::kMaxSpaceLevels];
 };
 
 SpacePath spacePathOf(const std::vector<Element>& elements, uint32_t e) {
   SpacePath path;
-  uint8_t reversed[64];
+  uint8_t reversed[Hierarchy::kMaxSpaceLevels];
   int n = 0;
   for (uint32_t p = elements[e].parent; p != kNoElement; e = p, p = elements[p].parent)
     if (elements[e].isOverlay())

@@ -45,6 +45,9 @@ class Hierarchy {
   Hierarchy(const Placement& placement, FrameWindow window, TimeBasis basis = TimeBasis::Constant,
             Clustering clustering = Clustering::Off);
 
+  // Space splits from a face's root to any element: far beyond any min area (4^-64 of the face).
+  static constexpr int kMaxSpaceLevels = 64;
+
   const Placement& placement() const { return *placement_; }
   FrameWindow window() const { return window_; }
   uint32_t rootCount() const { return rootCount_; }  // roots are elements [0, faces)
