@@ -47,6 +47,7 @@ reference 8
 render 2
 sweep 4
 sweep_run $1
+sweep_run_saved 4
 windows_run 4"
     }
     dry_run() {
@@ -57,15 +58,24 @@ windows_run 4"
     # Each scene's two references: the sweeps' (path-traced) and the solved one it is
     # cross-checked against.
     # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
-    # 2 time bases) sweep solves; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at 2 and
-    # in windows at 2; 2 scenes x 2 variants in windows against the reference.
+    # 2 time bases) sweep solves, of which ACTOR's and LIGHT's two that the renders show save
+    # their solutions; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at 2 and in windows
+    # at 2; 2 scenes x 2 variants in windows against the reference.
     dry_run
-    expect_counts "$work/counts.txt" "$(main_job_counts 40)"
+    expect_counts "$work/counts.txt" "$(main_job_counts 36)"
     # The full profile: 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and
     # bf-overlay under 2 time bases, 2 of volumes and bounded) sweep solves, and 2 of
     # bf-receiver on the 2 small scenes.
     dry_run --config profile=full
-    expect_counts "$work/counts.txt" "$(main_job_counts 104)"
+    expect_counts "$work/counts.txt" "$(main_job_counts 100)"
+    # Renders of a run the sweeps do not solve are refused, naming it.
+    sed "s|rendered_variants: .*|rendered_variants: {static: bf-receiver, spacetime: bf+linear}|" \
+      "$work/config.yaml" >"$work/unswept.yaml"
+    if snakemake_in --configfile "$work/unswept.yaml" -n >"$work/unswept.txt" 2>&1 ||
+      ! grep -q "show the sweep runs static-eps0.001-areadefault-bf-receiver" "$work/unswept.txt"; then
+      cat "$work/unswept.txt"
+      exit 1
+    fi
     # An unknown profile is refused, with the known ones.
     if snakemake_in --configfile "$work/config.yaml" -n --config profile=wide >"$work/wide.txt" 2>&1 ||
       ! grep -q "profile 'wide' is not one of sweeps.profiles: default, full" "$work/wide.txt"; then

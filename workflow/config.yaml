@@ -126,6 +126,12 @@ main_job:
   # space-time's own default is finer (the sweeps compare them at equal error and report
   # each mode's default run).
   eps: 0.001
+  # The renders and movies show the sweep runs at that eps and the default min area, frame by
+  # frame's with this variant and space-time's with this one (each mode's default oracle and
+  # time basis on ACTOR and LIGHT). Those runs save their solutions (strad solve
+  # --save-solution) and the renders read them (strad render --solution): nothing is solved a
+  # second time to be seen. The profile must sweep both runs.
+  rendered_variants: {static: bf, spacetime: bf+linear}
   energy_thresholds: [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5]
   # The seams of windows: each scene in space-time at its defaults in windows of
   # `window_frames` (two seams in 75 frames), against the reference, beside the sweep's run of
