@@ -28,6 +28,21 @@ double cross(const Vec2& a, const Vec2& b) {
   return a.x * b.y - a.y * b.x;
 }
 
+// insideDistance(polygon, p) >= -tolerance, without its square roots: the test a lookup makes
+// at every level of its descent, most of a render's time.
+bool containsWithin(const ParamPolygon& polygon, const Vec2& p, double tolerance) {
+  const auto& c = polygon.corners;
+  double twiceArea = 0;
+  for (int i = 0; i < polygon.count; ++i) twiceArea += cross(c[i], c[(i + 1) % polygon.count]);
+  const double orientation = twiceArea < 0 ? -1.0 : 1.0;
+  for (int i = 0; i < polygon.count; ++i) {
+    const Vec2 edge = c[(i + 1) % polygon.count] - c[i];
+    const double side = orientation * cross(edge, p - c[i]);  // the distance times |edge|
+    if (side < 0 && side * side > tolerance * tolerance * glm::dot(edge, edge)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double insideDistance(const ParamPolygon& polygon, const Vec2& p) {
@@ -45,6 +60,21 @@ double insideDistance(const ParamPolygon& polygon, const Vec2& p) {
   return distance;
 }
 
+namespace {
+
+// The space child nearest a point that rounding put outside all four (the first of equals).
+int nearestSpaceChild(const ParamPolygon& domain, const Vec2& uv) {
+  int nearest = 0;
+  double distance = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < childCount(Split::Space); ++i) {
+    const double d = insideDistance(domain.spaceChild(i), uv);
+    if (d > distance) distance = d, nearest = i;
+  }
+  return nearest;
+}
+
+}  // namespace
+
 LeafAt RadiosityLookup::leafAt(uint32_t face, const Vec2& uv, int frame) const {
   const Hierarchy& h = *hierarchy_;
   if (face >= h.rootCount())
@@ -61,16 +91,10 @@ LeafAt RadiosityLookup::leafAt(uint32_t face, const Vec2& uv, int frame) const {
       leaf.element = e.firstChild + (frame >= h[e.firstChild].frameEnd ? 1 : 0);
       continue;
     }
-    int chosen = 0;
-    double nearest = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < childCount(Split::Space); ++i) {
-      const double distance = insideDistance(leaf.domain.spaceChild(i), uv);
-      if (distance >= -kContainTolerance) {
-        chosen = i;
-        break;
-      }
-      if (distance > nearest) nearest = distance, chosen = i;
-    }
+    int chosen = -1;
+    for (int i = 0; i < childCount(Split::Space) && chosen < 0; ++i)
+      if (containsWithin(leaf.domain.spaceChild(i), uv, kContainTolerance)) chosen = i;
+    if (chosen < 0) chosen = nearestSpaceChild(leaf.domain, uv);
     leaf.element = e.firstChild + uint32_t(chosen);
     leaf.domain = leaf.domain.spaceChild(chosen);
   }
