@@ -54,8 +54,9 @@ TEST_CASE("time children share geometry and split at the middle frame boundary",
 
 TEST_CASE("elements and links stay compact", "[hierarchy]") {
   // Geometry is derived from the face and the path: an element holds links to its parent
-  // and children, its life span and two colours; a link two indices and two numbers.
-  CHECK(sizeof(Element) <= 40);
+  // and children, its life span, its split and its colour (what it gathers is the solver's);
+  // a link two indices and two numbers.
+  CHECK(sizeof(Element) == 28);
   CHECK(sizeof(Link) == 16);
 }
 

@@ -38,7 +38,6 @@ struct Element {
   Split split = Split::None;
   uint8_t overlayQuadrant = kInPartition;  // an overlay's quadrant of its parent's domain
   Rgb radiosity{0.0f};                     // B, the solution (its mean over the frames)
-  Rgb gathered{0.0f};  // rho * sum over this element's links of F * B_sender, this iteration
 
   static constexpr uint8_t kInPartition = 255;
 

@@ -232,7 +232,6 @@ uint32_t Hierarchy::appendChildren(uint32_t e, Split split, int count) {
   Element child = elements_[e];
   child.parent = e;
   child.firstChild = kNoElement;
-  child.gathered = Rgb(0.0f);
   for (int i = 0; i < count; ++i) {
     if (child.isOverlay()) child.overlayQuadrant = uint8_t(i);
     elements_.push_back(child);
@@ -271,7 +270,6 @@ uint32_t Hierarchy::overlaysOf(uint32_t e) {
   overlay.parent = e;
   overlay.firstChild = kNoElement;
   overlay.split = Split::None;
-  overlay.gathered = Rgb(0.0f);
   for (int i = 0; i < 4; ++i) {
     overlay.overlayQuadrant = uint8_t(i);
     elements_.push_back(overlay);

@@ -40,8 +40,6 @@ void LinearSolve::gather() {
       gatherSums_[link.receiver] += transportedLight(link, hierarchy);
   }
   state_.overlayCover.scatter(hierarchy, gatherSums_, gatherSlopes_);
-  parallelFor(hierarchy.size(),
-              [&](size_t e) { hierarchy[uint32_t(e)].gathered = Rgb(gatherSums_[e]); });
 }
 
 RadiosityLine LinearSolve::parentLine(uint32_t e, uint32_t face, const ParamPolygon& domain,
@@ -75,7 +73,7 @@ RadiosityLine LinearSolve::pushPull(uint32_t e, uint32_t face, const ParamPolygo
   Hierarchy& hierarchy = state_.hierarchy;
   const Element& el = hierarchy[e];
   const Rgb rho(state_.reflectance[face]);
-  RadiosityLine total{down.mean + rho * el.gathered, down.slope};
+  RadiosityLine total{down.mean + rho * Rgb(gatherSums_[e]), down.slope};
   if (hierarchy.hasSlopes()) total.slope += rho * Rgb(gatherSlopes_[e]);
   RadiosityLine b;
   if (el.isLeaf()) {
@@ -122,7 +120,7 @@ void LinearSolve::pushClusters(uint32_t e, const RadiosityLine& above) {
     rootDown_[e] = {rho * above.mean, rho * above.slope};
     return;
   }
-  RadiosityLine total{above.mean + hierarchy[e].gathered, above.slope};
+  RadiosityLine total{above.mean + Rgb(gatherSums_[e]), above.slope};
   if (hierarchy.hasSlopes()) total.slope += Rgb(gatherSlopes_[e]);
   for (uint32_t child : hierarchy.clusters().node(e).children) pushClusters(child, total);
 }

@@ -75,7 +75,9 @@ class LinearSolve {
 
   SolveState& state_;
   PhaseTimes& timing_;
-  std::vector<glm::dvec3> gatherSums_;    // per element, gather's sums in double
+  // Per element, the light its links gathered at the last gather, sum of F x B_sender, in
+  // double; push-pull reads it (times the reflectance).
+  std::vector<glm::dvec3> gatherSums_;
   std::vector<glm::dvec3> gatherSlopes_;  // the same for slopes, under the linear basis
   std::vector<uint32_t> leaves_;          // of the partition, in element order, for GMRES
   std::vector<uint32_t> slopedLeaves_;    // those of more than one frame, under the linear basis
