@@ -8,8 +8,9 @@ from ..text import percent
 INTRODUCTION = (
     "Left to right: frame by frame, space-time, and their absolute difference "
     "(times 4, before the same exposure), rendered with `strad render "
-    "--side-by-side --smooth` at 320 x 240. The frames are where the modes differ "
-    "most and one from the middle of the animation.\n\n")
+    "--side-by-side --smooth` at 320 x 240 from the solutions that the sweep's runs at the "
+    "bench's eps saved (`strad solve --save-solution`, `strad render --solution`). The frames "
+    "are where the modes differ most and one from the middle of the animation.\n\n")
 
 
 MOVIES = (
