@@ -25,6 +25,7 @@ Solution solveFrameByFrame(const SolveSetup& setup, const Progress& progress,
   }
   // One visibility structure answers every frame: building it is part of the cost.
   solution.timing.total_s = setup.buildSeconds() + secondsSince(start);
+  solution.timing.direct_s += setup.buildSeconds();
   return solution;
 }
 

@@ -18,6 +18,7 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
     if (observer) observer(solver, window);
   }
   solution.timing.total_s = setup.buildSeconds() + secondsSince(start);
+  solution.timing.direct_s += setup.buildSeconds();
   return solution;
 }
 

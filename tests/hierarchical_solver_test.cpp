@@ -135,3 +135,20 @@ TEST_CASE("the same input gives the same numbers, whatever the thread count", "[
   for (size_t i = 0; i < one.size(); ++i) CHECK(one[i] == two[i]);
   CHECK(solveFrame(scene, settings) == two);
 }
+
+TEST_CASE("a solve times its direct light inside its total, all of it when it stops there",
+          "[solver]") {
+  SolverSettings settings;
+  settings.minArea = 0.01;
+  const Scene scene = furnace(0.5, true);
+  const SolveSetup setup(scene, settings);
+  const auto full = solveOneFrame(setup, 0);
+  REQUIRE(full->counts().iterations > 2);
+  CHECK(full->timing().direct_s > 0);
+  CHECK(full->timing().direct_s <= full->timing().total_s);
+  // Stopped before a refinement pass: the whole solve is its direct light's.
+  settings.maxIterations = 1;
+  const SolveSetup once(scene, settings);
+  const auto first = solveOneFrame(once, 0);
+  CHECK(first->timing().direct_s == first->timing().total_s);
+}

@@ -84,6 +84,7 @@ void HierarchicalSolver::solve(const Progress& progress) {
     solved = change <= linearSolve_.changeTarget(largestRadiosity());
     withinTolerance = linearSolve_.withinTolerance(change, largestRadiosity());
     noteChange(change);
+    if (passes_ == 1) timing_.direct_s = secondsSince(start);
   }
   refiner_.endSolve();
   const OracleWork& work = refiner_.work();
@@ -94,6 +95,8 @@ void HierarchicalSolver::solve(const Progress& progress) {
   timing_.refineOverhead_s = std::max(
       0.0, timing_.refine_s - (timing_.visibility_s + timing_.formFactor_s) / workerThreads());
   timing_.total_s = secondsSince(start);
+  // With fewer than two iterations allowed, the solve is its direct light's.
+  if (passes_ == 0) timing_.direct_s = timing_.total_s;
   progress_ = {};
 }
 

@@ -41,6 +41,11 @@ struct PhaseTimes {
   // form factors run interleaved with the rest of every estimate; not from single-threaded
   // runs only, since the workflow's benches use two threads.
   double refineOverhead_s = 0;
+  // The solve up to the end of its second iteration, when the emitters' light has been
+  // gathered once: what the same solve stopped there (--max-iterations 2) takes, but for the
+  // hierarchy's teardown. Inside total_s, with the build as total_s has it; the rest of
+  // total_s is the indirect light's (reports/paper.md, section 5).
+  double direct_s = 0;
   PhaseTimes& operator+=(const PhaseTimes& o);
 };
 
@@ -56,6 +61,7 @@ void forEachField(Visit&& visit,
   visit("refine_overhead_s", t.refineOverhead_s...);
   visit("gather_s", t.gather_s...);
   visit("push_pull_s", t.pushPull_s...);
+  visit("direct_s", t.direct_s...);
 }
 
 struct Counts {

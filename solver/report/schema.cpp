@@ -88,11 +88,6 @@ struct Reader {
 };
 
 // Times, unlike some settings, are never negative.
-struct NonNegativeReader {
-  const JsonCursor& c;
-  void operator()(const char* key, double& value) const { value = c[key].nonNegativeNumber(); }
-};
-
 struct Collector {
   std::vector<NamedValue>& out;
   template <typename V>
@@ -207,7 +202,12 @@ Mode readMode(const JsonCursor& c) {
 
 PhaseTimes readTiming(const JsonCursor& c) {
   PhaseTimes timing;
-  forEachField(NonNegativeReader{c}, timing);
+  // direct_s came after the first reports: one without it did not measure it (0).
+  forEachField(
+      [&c](const char* key, double& value) {
+        if (std::string_view(key) != "direct_s" || c.find(key)) value = c[key].nonNegativeNumber();
+      },
+      timing);
   return timing;
 }
 
