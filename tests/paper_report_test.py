@@ -3,7 +3,7 @@
 The fixtures are a small hand-written reports/ folder in the workflow's schema, with only the
 keys the program reads: ACTOR has every report (a sweep of 2 frame-by-frame and 4 space-time
 runs of two oracles, its reference, a bench, lifetimes at three energy thresholds, the doubling
-runs, the direct-only solves), LIGHT only a bench, and no frame is rendered. Each test renders
+runs; its bench times its direct light), LIGHT only a bench from before solves did, and no frame is rendered. Each test renders
 paper.md from a copy (the program writes paper.md and figures/ into the folder it reads), run as
 the workflow runs it, from the folder above reports/, and checks its tables against numbers
 derived here from the fixtures. Run from tests/: python3 -m unittest paper_report_test
@@ -265,7 +265,7 @@ class PaperFromFixtures(Rendered):
 
     def test_indirect_time_and_a_scene_not_run(self):
         bench = fixture("actor-bench.json")
-        direct = {m: fixture("direct/actor-%s-direct.json" % m)["timing"]["total_s"]
+        direct = {m: bench[m]["timing"]["direct_s"]
                   for m in ("static", "spacetime")}
         indirect = {m: bench[m]["timing"]["total_s"] - direct[m] for m in direct}
         indirect_section = section(self.paper, 5)
@@ -326,8 +326,8 @@ class PaperFromFixtures(Rendered):
             listed += 1
         self.assertIn("- `sweeps/actor/ (1 solve reports, one a run)`\n", files)
         # The fixtures: a sweep, a reference, two benches, the lifetimes, three doubling runs, two
-        # direct-only solves, two long animations and a windowed solve.
-        self.assertEqual(listed, 13)
+        # long animations and a windowed solve.
+        self.assertEqual(listed, 11)
         self.assertIn("docs/spec-extensions.md", files)
         self.assertIn("took %d s up to it" % WALL_TIME, files)
 

@@ -36,7 +36,6 @@ case $what in
     main_job_counts() {
       echo "all 1
 bench 2
-direct_only 4
 doubling 6
 length 4
 lifetimes 2
@@ -48,7 +47,7 @@ render 2
 sweep 4
 sweep_run $1
 sweep_run_saved 4
-windows_run 4"
+windows_run 2"
     }
     dry_run() {
       snakemake_in --configfile "$work/config.yaml" -n -F --quiet "$@" >"$work/dry-run.txt" 2>&1 ||
@@ -57,12 +56,12 @@ windows_run 4"
     }
     # Each scene's two references: the sweeps' (path-traced) and the solved one it is
     # cross-checked against.
-    # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf and bf-uniform under
-    # 2 time bases) sweep solves, of which ACTOR's and LIGHT's two that the renders show save
-    # their solutions; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at 2 and in windows
-    # at 2; 2 scenes x 2 variants in windows against the reference.
+    # The default profile: 4 scenes x (2 static + space-time: 2 eps of bf under 2 time bases and
+    # of bf-uniform under the linear one) sweep solves, of which ACTOR's and LIGHT's two that the
+    # renders show save their solutions; 2 x 3 doubling runs; ACTOR at 3 lengths, solved whole at
+    # 2 and in windows at 2; 2 scenes in windows against the reference.
     dry_run
-    expect_counts "$work/counts.txt" "$(main_job_counts 36)"
+    expect_counts "$work/counts.txt" "$(main_job_counts 28)"
     # The full profile: 4 scenes x (3 static + space-time: 3 eps of bf, bf-uniform and
     # bf-overlay under 2 time bases, 2 of volumes and bounded) sweep solves, and 2 of
     # bf-receiver on the 2 small scenes.

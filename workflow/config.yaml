@@ -59,7 +59,8 @@ sweeps:
   profiles:
     # Each mode's default run and one coarser step (frame by frame eps 0.002, space-time 0.001),
     # which bracket frame by frame's default error on every scene, with `bf` (space-time's
-    # default oracle) and `bf-uniform` under both time bases. Frame by frame's eps 0.0005 alone
+    # default oracle) under both time bases and `bf-uniform` under the linear one (its constant
+    # runs, some 100 s of a core, are the full profile's). Frame by frame's eps 0.0005 alone
     # would take 6 of the 15 minutes (ACTOR 148 s, LIGHT 196 s on one thread).
     # Against the path-traced references both fronts of ACTOR and LIGHT bracket 22 % (frame by
     # frame 21 to 25 %, space-time 18 to 24 %).
@@ -77,6 +78,9 @@ sweeps:
           min_area: [default]
           oracle: [bf, bf-uniform]
           time_basis: [constant, linear]
+          # The constant basis with `bf` alone: against `bf+linear`, what the basis does.
+          time_basis_by_oracle:
+            bf-uniform: [linear]
     # Its finer runs (frame by frame at eps 0.0005, space-time at 0.00025) reach below the
     # default profile's fronts: 22 % and a step below.
     full:
@@ -110,8 +114,8 @@ sweeps:
           scenes_by_oracle:
             bf-receiver: [cornell-moving, blocker-blink]
 
-# The paper's comparison besides the sweeps: bench, lifetimes, doubling, direct-only solves,
-# side-by-side renders and reports/paper.md.
+# The paper's comparison besides the sweeps: bench (which times each mode's direct light as
+# well, timing.direct_s), lifetimes, doubling, side-by-side renders and reports/paper.md.
 main_job:
   enabled: true
   scenes: [actor, light]
@@ -133,12 +137,12 @@ main_job:
   # second time to be seen. The profile must sweep both runs.
   rendered_variants: {static: bf, spacetime: bf+linear}
   energy_thresholds: [0.01, 0.02, 0.05, 0.1, 0.2, 0.3, 0.5]
-  # The seams of windows: each scene in space-time at its defaults in windows of
+  # The seams of windows: each scene in space-time at its defaults (bf+linear) in windows of
   # `window_frames` (two seams in 75 frames), against the reference, beside the sweep's run of
   # the same variant at the same settings over the whole animation.
   seams:
     scenes: [actor, light]
-    variants: [bf, bf-uniform+linear]
+    variants: [bf+linear]
     window_frames: 25
   # Long animations: ACTOR played forth and back (scripts/make_scenes.py --long-actor) to each
   # length, solved in space-time at the eps above, in a process of its own each: whole where

@@ -33,8 +33,6 @@ def doubling_path(reports, scene, run):
     return os.path.join(reports, "doubling", "%s-spacetime-%d.json" % (scene, run))
 
 
-def direct_path(reports, scene, mode):
-    return os.path.join(reports, "direct", "%s-%s-direct.json" % (scene, mode))
 
 
 def frame_path(reports, scene, frame):
