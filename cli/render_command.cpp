@@ -136,11 +136,10 @@ Image frameImage(const Hierarchy* frameByFrame, const Hierarchy* spaceTime, cons
   return frameByFrame ? composeSideBySide(image, spaceTimeImage, differenceScale) : spaceTimeImage;
 }
 
-// --solution's files, opened for `placement`'s scene and put by mode: one file whose mode is
-// the rendering's, or with --side-by-side one of each mode.
+// --solution's files, opened for `placement`'s scene and put by mode; two of one mode are
+// refused (the command checked how many there are).
 std::array<std::unique_ptr<SolutionFile>, kModes.size()> openSolutions(
-    const std::vector<std::string>& paths, const Placement& placement, bool sideBySide,
-    uint64_t maxMemoryBytes) {
+    const std::vector<std::string>& paths, const Placement& placement, uint64_t maxMemoryBytes) {
   std::array<std::unique_ptr<SolutionFile>, kModes.size()> byMode;
   for (const std::string& path : paths) {
     auto file = std::make_unique<SolutionFile>(path, placement, maxMemoryBytes);
@@ -330,8 +329,7 @@ int runRenderCommand(const Arguments& arguments) {
   const ThreadLimit threads(settings.threads);
   if (!solutionPaths.empty()) {
     const Placement placement(scene);
-    const auto solutions =
-        openSolutions(solutionPaths, placement, sideBySide, settings.maxMemoryBytes);
+    const auto solutions = openSolutions(solutionPaths, placement, settings.maxMemoryBytes);
     const auto hierarchyAt = [&](Mode m, int frame) -> const Hierarchy* {
       SolutionFile* file = solutions[size_t(m)].get();
       return file ? &file->hierarchyAt(frame) : nullptr;

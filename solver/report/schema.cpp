@@ -87,7 +87,6 @@ struct Reader {
   }
 };
 
-// Times, unlike some settings, are never negative.
 struct Collector {
   std::vector<NamedValue>& out;
   template <typename V>
@@ -202,7 +201,8 @@ Mode readMode(const JsonCursor& c) {
 
 PhaseTimes readTiming(const JsonCursor& c) {
   PhaseTimes timing;
-  // direct_s came after the first reports: one without it did not measure it (0).
+  // Times, unlike some settings, are never negative. direct_s came after the first reports:
+  // one without it did not measure it (0).
   forEachField(
       [&c](const char* key, double& value) {
         if (std::string_view(key) != "direct_s" || c.find(key)) value = c[key].nonNegativeNumber();
