@@ -490,10 +490,10 @@ TEST_CASE("link lifetimes at thresholds beyond --max-memory are exit 3 before th
 TEST_CASE("a report of many objects at many frames beyond --max-memory is exit 3 before solving",
           "[cli][hostile][memory]") {
   const TempDir dir;
-  // 1,000 squares above a lamp over 129 frames: 129,129 object frames of radiosity, each some
-  // 400 bytes solved, as JSON and as text, pass 30 MiB.
+  // 1,000 squares above a lamp over 257 frames: 257,257 object frames of radiosity, each some
+  // 170 bytes solved and as JSON, pass 30 MiB.
   json scene = squares();
-  scene["animation"] = {{"duration", 1.0}, {"frames", 129}};
+  scene["animation"] = {{"duration", 1.0}, {"frames", 257}};
   scene["objects"] = json::array({scene["objects"][0]});
   for (int i = 0; i < 1000; ++i) {
     const double x = 2 + (i % 25) * 0.4, z = (i / 25) * 0.25;
@@ -511,7 +511,7 @@ TEST_CASE("a report of many objects at many frames beyond --max-memory is exit 3
     INFO(command);
     const std::string run = command + kCoarse + " --report " + shellArgument(report);
     requireOneErrorLine(runStrad(run + " --max-memory 30M", dir), 3,
-                        "resource limit: the radiosity of 1001 objects at 129 frames, solved and "
+                        "resource limit: the radiosity of 1001 objects at 257 frames, solved and "
                         "reported (estimated): ");
     CHECK_FALSE(fs::exists(report));
   }

@@ -1,7 +1,11 @@
 #include "solver/report/report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <ostream>
+#include <streambuf>
 
 #include "solver/analysis/work_model.h"
 #include "solver/report/schema.h"
@@ -34,6 +38,50 @@ void requireFiniteNumbers(const nlohmann::json& value, const std::string& pointe
   if (value.is_array())
     for (size_t i = 0; i < value.size(); ++i)
       requireFiniteNumbers(value[i], pointer + "/" + std::to_string(i));
+}
+
+// An output stream's buffer that hands its text on in chunks of 64 KiB: a report is written as it
+// is serialised, never held whole as text (at 3,000 frames the text of a solve report is 22 MB,
+// grown by doubling). What the sink throws reaches the writer (the stream rethrows on badbit).
+class ChunkedSink final : public std::streambuf {
+ public:
+  explicit ChunkedSink(std::function<void(std::string_view)> sink) : sink_(std::move(sink)) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  void drain() {
+    sink_({pbase(), size_t(pptr() - pbase())});
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    drain();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    drain();
+    return 0;
+  }
+
+ private:
+  std::function<void(std::string_view)> sink_;
+  std::array<char, 1 << 16> buffer_;
+};
+
+// Serialises `report` into `sink` as dump(indent) would, with a final newline.
+void streamReport(const nlohmann::json& report, int indent,
+                  const std::function<void(std::string_view)>& sink) {
+  ChunkedSink buffer(sink);
+  std::ostream out(&buffer);
+  out.exceptions(std::ios::badbit);
+  // nlohmann's stream output indents by the stream's width, and writes one line at width 0.
+  out.width(std::max(indent, 0));
+  out << report << '\n';
+  buffer.drain();
 }
 
 }  // namespace
@@ -78,19 +126,18 @@ Solution readSolution(const JsonCursor& c) {
 
 uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions) {
   // Per object and frame: a Solution's Rgb; the frame's JSON array of 3 numbers (the array's
-  // value and vector, 4 numbers' room); the indented text, 120 bytes, twice.
-  constexpr uint64_t kSolutionBytes = sizeof(Rgb), kDocumentBytes = 16 + 40 + 4 * 16 + 40,
-                     kTextBytes = 2 * 120;
+  // value and vector, 4 numbers' room). The text is streamed (writeReport), never held.
+  constexpr uint64_t kSolutionBytes = sizeof(Rgb), kDocumentBytes = 16 + 40 + 4 * 16 + 40;
   const uint64_t objectFrames = uint64_t(scene.objects.size()) * uint64_t(scene.animation.frames);
   const uint64_t reported = uint64_t(std::max(solutions, 0));
-  return objectFrames * (std::max<uint64_t>(reported, 1) * kSolutionBytes +
-                         reported * (kDocumentBytes + kTextBytes));
+  return objectFrames *
+         (std::max<uint64_t>(reported, 1) * kSolutionBytes + reported * kDocumentBytes);
 }
 
 nlohmann::json makeSolveReport(const Solution& solution, const Scene& scene,
                                const ReportContext& context) {
-  nlohmann::json report = {{"format", kReportFormat}};
-  report.update(solutionToJson(solution, scene));
+  nlohmann::json report = solutionToJson(solution, scene);
+  report["format"] = kReportFormat;
   report["scene_hash"] = scene.contentHash;
   report["scene_path"] = context.scenePath;
   report["run"] = runToJson(context.run);
@@ -131,12 +178,13 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
 
 void writeReport(const nlohmann::json& report, const std::string& destination, int indent) {
   requireFiniteNumbers(report);
-  const std::string text = report.dump(indent) + "\n";
   if (destination == "-") {
-    writeStdout(text);
+    streamReport(report, indent, writeStdout);
     return;
   }
-  writeFileAtomically(destination, text);
+  AtomicFileWriter file(destination);
+  streamReport(report, indent, [&file](std::string_view text) { file.write(text); });
+  file.commit();
 }
 
 void checkReportDestination(const std::string& destination) {

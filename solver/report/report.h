@@ -34,9 +34,8 @@ nlohmann::json runToJson(const RunInfo& run);
 
 // The bytes of `solutions` solutions' per-object radiosity at every frame, as the solver holds
 // them (a Solution's 12 bytes an object and frame, held by every solve: at least one) and as a
-// report holds them (objects[i].radiosity: the JSON document and its text, with room for the
-// text's growth as it is dumped). From measured peaks of 2.35 GB for a solve report of 100
-// objects at 65,535 frames and 5.6 GB for its bench report.
+// report holds them (objects[i].radiosity: the JSON document). A solve report of 100 static
+// objects at 65,535 frames peaks at 0.82 GB, which this puts at 1.13 GB.
 uint64_t estimatedObjectRadiosityBytes(const Scene& scene, int solutions);
 
 // A complete `strad solve` report: solutionToJson plus format, scene_hash, scene_path and run.
@@ -52,9 +51,9 @@ nlohmann::json makeBenchReport(const Solution& staticSolution, const Solution& s
                                const RadiosityDifference& reflectorError, const Scene& scene,
                                const ReportContext& context);
 
-// Writes `report` to `destination`: stdout when it is "-" (writeStdout), otherwise with
-// writeFileAtomically. Throws ResourceError when the output has no room, else
-// InputError(destination, reason).
+// Writes `report` to `destination`: stdout when it is "-" (writeStdout), otherwise as an
+// AtomicFileWriter, serialised in chunks rather than held whole as text. Throws ResourceError
+// when the output has no room, else InputError(destination, reason).
 // `indent` as nlohmann's dump: 2 for reports people read, -1 (one line) for bulk data such as a
 // reference's radiosities, where indentation would double the file.
 void writeReport(const nlohmann::json& report, const std::string& destination, int indent = 2);
