@@ -16,9 +16,7 @@ Progress progressOfWindow(const Progress& progress, FrameWindow window, int fram
 }
 
 Solution startSolution(const SolveSetup& setup, Mode mode) {
-  Solution solution = emptySolution(mode, setup.placement(), setup.settings(mode));
-  solution.visibilityBytes = setup.visibility().bytes();
-  return solution;
+  return emptySolution(mode, setup.placement(), setup.settings(mode));
 }
 
 void addWindow(Solution& solution, const HierarchicalSolver& solver, FrameWindow window) {

@@ -10,8 +10,7 @@ namespace strad {
 // `frames`; none where `progress` is none.
 Progress progressOfWindow(const Progress& progress, FrameWindow window, int frames);
 
-// The solution of a solve in `mode` before any window: its objects, settings and the visibility
-// structures' bytes.
+// The solution of a solve in `mode` before any window: its objects and settings.
 Solution startSolution(const SolveSetup& setup, Mode mode);
 
 // Adds a converged window's times, counts, peak bytes, convergence and per-frame radiosities

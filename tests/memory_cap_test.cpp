@@ -79,6 +79,15 @@ TEST_CASE("visibility over many frames is refused before it is built when it can
   CHECK(Visibility::estimatedBytes(scene) > uint64_t(30) << 30);
   SolverSettings settings;
   settings.maxMemoryBytes = uint64_t(16) << 30;
+  // Space-time solves so long an animation in windows of 150 frames, whose structures fit;
+  // every frame's, which frame by frame needs, are refused before they are built.
+  const SolveSetup setup(scene, settings);
+  CHECK(Visibility::estimatedBytes(scene, 150) < settings.maxMemoryBytes);
+  CHECK_THROWS_WITH(setup.wholeAnimation(),
+                    Catch::StartsWith("the visibility structures of 65535 frames (estimated): "));
+  // Windows as long as the animation: the setup itself is refused.
+  settings.windowFrames = kMaxFrames;
+  settings.given = std::set<std::string>{"window_frames"};
   CHECK_THROWS_WITH(SolveSetup(scene, settings),
                     Catch::StartsWith("the placement and visibility structures of 65535 frames "
                                       "(estimated): "));
@@ -164,10 +173,11 @@ TEST_CASE("65,535 frames is the limit: one more is bad input, and visibility mus
   scene["objects"][1]["shape"] = {{"type", "obj"}, {"path", "grid.obj"}};
   scene["animation"]["frames"] = kMaxFrames;
   test::writeFile(path, scene.dump());
+  // Frame by frame needs the structures of every frame (space-time's windows would fit).
   const test::Run capped =
-      test::runStrad("solve '" + path.string() + "' --mode spacetime --max-memory 100M", dir);
+      test::runStrad("solve '" + path.string() + "' --mode static --max-memory 100M", dir);
   CHECK(capped.exitCode == 3);
-  CHECK(capped.err.rfind("error: resource limit: the placement and visibility structures of "
-                         "65535 frames (estimated): ",
+  CHECK(capped.err.rfind("error: resource limit: the visibility structures of 65535 frames "
+                         "(estimated): ",
                          0) == 0);
 }

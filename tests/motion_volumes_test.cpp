@@ -62,10 +62,12 @@ TEST_CASE("motion volumes: the frames a mover crosses a shaft, as brute force fi
           "[motion-volumes]") {
   const Scene scene = slidingCubes();
   const Placement placement(scene);
-  const MotionVolumes volumes(placement);
+  // Over every frame, and over a window of them, whose frames keep their numbers.
+  const FrameWindow window = GENERATE(FrameWindow{0, 20}, FrameWindow{5, 17});
+  const MotionVolumes volumes(placement, window);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> where(-4.5, 4.5), size(0.05, 2.0);
-  std::uniform_int_distribution<int> frame(0, 19);
+  std::uniform_int_distribution<int> frame(window.begin, window.end - 1);
   std::vector<int> frames;
   for (int trial = 0; trial < 500; ++trial) {
     const Vec3 lo(where(rng), where(rng) * 0.6 + 2, where(rng));
@@ -86,7 +88,7 @@ TEST_CASE("motion volumes: a shaft on a mover's path, and the mover's own group 
           "[motion-volumes]") {
   const Scene scene = slidingCubes();
   const Placement placement(scene);
-  const MotionVolumes volumes(placement);
+  const MotionVolumes volumes(placement, {0, placement.frames()});
   // A thin shaft across x = 0 at the x-cube's height, below the z-cube's path: the x-cube
   // (centre x = -4 + 0.4 k, half width at most 0.25 sqrt 2) meets it at frame 10 only.
   const BoundingBox thin = boxOf({-0.01, 0.9, -0.1}, {0.01, 1.1, 0.1});

@@ -141,6 +141,36 @@ TEST_CASE("Random segments agree with brute force at every tested frame", "[visi
   }
 }
 
+TEST_CASE("A window of frames answers as brute force does, and only at its own frames",
+          "[visibility]") {
+  const VisibilityLayout layout = GENERATE(values(kLayouts));
+  const Scene scene = animatedRoom();
+  const Placement placement(scene);
+  // Frames 3 to 7 keep their numbers.
+  const Visibility visibility(placement, FrameWindow{3, 8}, layout);
+  CHECK(visibility.window().begin == 3);
+  CHECK(visibility.window().end == 8);
+  std::mt19937 rng(11);
+  int compared = 0, blocked = 0;
+  for (int frame = 3; frame < 8; ++frame)
+    for (int i = 0; i < 1000; ++i) {
+      const Segment s{randomPoint(rng, 1.95), randomPoint(rng, 1.95)};
+      const std::optional<bool> expected = bruteForceOccluded(placement, s, frame);
+      if (!expected) continue;
+      ++compared, blocked += *expected;
+      INFO("frame " << frame << " segment " << i);
+      REQUIRE(visibility.occluded(s, frame) == *expected);
+    }
+  CHECK(compared > 4900);
+  CHECK(blocked > 500);
+  const Segment s{Vec3(0.1, 0.2, 0.3), Vec3(-0.4, 0.5, 0.6)};
+  CHECK_THROWS_AS(visibility.occluded(s, 2), std::out_of_range);
+  CHECK_THROWS_AS(visibility.occluded(s, 8), std::out_of_range);
+  CHECK_THROWS_AS(Visibility(placement, FrameWindow{5, 5}, layout), std::invalid_argument);
+  CHECK_THROWS_AS(Visibility(placement, FrameWindow{0, placement.frames() + 1}, layout),
+                  std::invalid_argument);
+}
+
 TEST_CASE("Segments between points on faces agree with brute force", "[visibility]") {
   const VisibilityLayout layout = GENERATE(values(kLayouts));
   const Scene scene = animatedRoom();

@@ -5,9 +5,10 @@
 
 namespace strad {
 
-MotionVolumes::MotionVolumes(const Placement& placement) {
+MotionVolumes::MotionVolumes(const Placement& placement, FrameWindow window)
+    : firstFrame_(window.begin) {
   const Scene& scene = placement.scene();
-  const int frames = placement.frames();
+  const int frames = window.count();
   for (uint32_t o = 0; o < scene.objects.size(); ++o) {
     if (!placement.objectMoves(o)) continue;
     const Object& object = scene.objects[o];
@@ -16,7 +17,7 @@ MotionVolumes::MotionVolumes(const Placement& placement) {
     std::vector<BoundingBox> boxes(frames);
     for (int k = 0; k < frames; ++k)
       for (uint32_t f = object.firstFace; f < object.firstFace + object.faceCount; ++f)
-        boxes[k].extend(placement.facePolygon(f, k));
+        boxes[k].extend(placement.facePolygon(f, window.begin + k));
     sweep.push_back(std::move(boxes));
     for (int width = 2; width <= frames; width *= 2) {
       const auto& half = sweep.back();
@@ -31,10 +32,17 @@ MotionVolumes::MotionVolumes(const Placement& placement) {
   }
 }
 
+uint64_t MotionVolumes::bytes() const {
+  uint64_t boxes = 0;
+  for (const auto& sweep : sweeps_)
+    for (const auto& level : sweep) boxes += level.size();
+  return boxes * sizeof(BoundingBox);
+}
+
 BoundingBox MotionVolumes::swept(size_t m, int begin, int end) const {
   const int level = std::bit_width(unsigned(end - begin)) - 1;
-  BoundingBox box = sweeps_[m][level][begin];
-  box.extend(sweeps_[m][level][end - (1 << level)]);
+  BoundingBox box = sweeps_[m][level][begin - firstFrame_];
+  box.extend(sweeps_[m][level][end - firstFrame_ - (1 << level)]);
   return box;
 }
 
@@ -44,7 +52,7 @@ void MotionVolumes::framesCrossing(const Shaft& shaft, uint32_t group, int begin
   for (size_t m = 0; m < movers_.size(); ++m) {
     if (movers_[m].group == group || shaft.excludes(swept(m, begin, end))) continue;
     for (int k = begin; k < end; ++k)
-      if (!shaft.excludes(sweeps_[m][0][k])) frames.push_back(k);
+      if (!shaft.excludes(sweeps_[m][0][k - firstFrame_])) frames.push_back(k);
   }
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());

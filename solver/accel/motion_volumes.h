@@ -8,19 +8,23 @@
 #include <vector>
 
 #include "solver/accel/shaft.h"
+#include "solver/scene/frame_window.h"
 #include "solver/scene/placement.h"
 
 namespace strad {
 
 class MotionVolumes {
  public:
-  explicit MotionVolumes(const Placement& placement);
+  // Over a window of the placement's frames, which keep their numbers: queries lie within it.
+  MotionVolumes(const Placement& placement, FrameWindow window);
 
   struct Mover {
     uint32_t group = 0;  // its motion group (Placement::motionGroup)
     uint32_t firstFace = 0, faceCount = 0;
   };
   const std::vector<Mover>& movers() const { return movers_; }
+  // What the table holds: the bytes of its boxes.
+  uint64_t bytes() const;
   // The box mover m sweeps over frames [begin, end), begin < end.
   BoundingBox swept(size_t m, int begin, int end) const;
 
@@ -31,8 +35,9 @@ class MotionVolumes {
 
  private:
   std::vector<Mover> movers_;
-  // sweeps_[m][l][k]: the box mover m sweeps over frames [k, k + 2^l); any range is the union
-  // of two of a level.
+  int firstFrame_ = 0;  // the window's
+  // sweeps_[m][l][k]: the box mover m sweeps over the window's frames [k, k + 2^l) (counted
+  // from firstFrame_); any range is the union of two of a level.
   std::vector<std::vector<std::vector<BoundingBox>>> sweeps_;
 };
 

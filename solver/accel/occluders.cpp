@@ -17,7 +17,8 @@ BoundingBox boxOf(const Polygon& p) {
 
 }  // namespace
 
-Occluders::Occluders(const Placement& placement) : placement_(&placement), volumes_(placement) {
+Occluders::Occluders(const Placement& placement, FrameWindow window)
+    : placement_(&placement), volumes_(placement, window) {
   const Scene& scene = placement.scene();
   for (uint32_t o = 0; o < scene.objects.size(); ++o) {
     if (placement.objectMoves(o)) continue;
@@ -27,6 +28,11 @@ Occluders::Occluders(const Placement& placement) : placement_(&placement), volum
   }
   if (!faces_.empty()) build(0, uint32_t(faces_.size()));
   for (uint32_t f : faces_) boxes_.push_back(boxOf(placement.facePolygon(f, 0)));
+}
+
+uint64_t Occluders::bytes() const {
+  return volumes_.bytes() + faces_.size() * sizeof(uint32_t) + boxes_.size() * sizeof(BoundingBox) +
+         nodes_.size() * sizeof(Node);
 }
 
 uint32_t Occluders::build(uint32_t first, uint32_t count) {

@@ -15,7 +15,10 @@ namespace strad {
 
 class Occluders {
  public:
-  explicit Occluders(const Placement& placement);
+  // Over a window of the placement's frames (MotionVolumes).
+  Occluders(const Placement& placement, FrameWindow window);
+  // The bytes of the tree, the boxes and the motion volumes.
+  uint64_t bytes() const;
 
   const MotionVolumes& volumes() const { return volumes_; }
 

@@ -64,8 +64,9 @@ struct Visibility::Impl {
   EmbreeDevice device;
   RTCScene staticScene = nullptr;  // where there are several scenes: instanced into each
   std::vector<RTCScene> scenes;    // each for framesPerScene consecutive frames, the last fewer
-  std::vector<float> rayTimes;     // per frame
-  int frames = 0, framesPerScene = 1;
+  std::vector<float> rayTimes;     // per frame of the window
+  FrameWindow window;
+  int framesPerScene = 1;
 
   ~Impl() {
     if (device.failed()) return;  // see EmbreeDevice::failed
@@ -92,12 +93,15 @@ struct Visibility::Impl {
   void buildPerFrame(const Placement& placement, const std::vector<uint32_t>& staticFaces,
                      const std::vector<uint32_t>& movingFaces);
 
-  void checkFrame(int frame) const {
-    if (frame < 0 || frame >= frames)
-      throw std::out_of_range("visibility: frame " + std::to_string(frame) + " outside [0, " +
-                              std::to_string(frames) + ")");
+  // The frame's place in the window; std::out_of_range outside it.
+  int offsetOf(int frame) const {
+    if (frame < window.begin || frame >= window.end)
+      throw std::out_of_range("visibility: frame " + std::to_string(frame) + " outside [" +
+                              std::to_string(window.begin) + ", " + std::to_string(window.end) +
+                              ")");
+    return frame - window.begin;
   }
-  RTCScene sceneAt(int frame) const { return scenes[size_t(frame / framesPerScene)]; }
+  RTCScene sceneAt(int offset) const { return scenes[size_t(offset / framesPerScene)]; }
 };
 
 // Runs of at most RTC_MAX_TIME_STEP_COUNT frames, each a BVH with one vertex time step per
@@ -106,6 +110,7 @@ struct Visibility::Impl {
 void Visibility::Impl::buildMotionBlur(const Placement& placement,
                                        const std::vector<uint32_t>& staticFaces,
                                        const std::vector<uint32_t>& movingFaces) {
+  const int frames = window.count();
   const int runs = movingFaces.empty() ? 1 : (frames - 1) / RTC_MAX_TIME_STEP_COUNT + 1;
   framesPerScene = (frames - 1) / runs + 1;
   RTCGeometry instance = runs > 1 ? sharedStaticFaces(placement, staticFaces) : nullptr;
@@ -119,7 +124,7 @@ void Visibility::Impl::buildMotionBlur(const Placement& placement,
       attachAndRelease(scene, newFaceGeometry(device.get(), placement, staticFaces, {0}));
     if (!movingFaces.empty()) {
       std::vector<int> stepFrames(steps);
-      for (int k = 0; k < steps; ++k) stepFrames[k] = begin + k;
+      for (int k = 0; k < steps; ++k) stepFrames[k] = window.begin + begin + k;
       attachAndRelease(scene, newFaceGeometry(device.get(), placement, movingFaces, stepFrames));
     }
     rtcCommitScene(scene);
@@ -153,6 +158,7 @@ RTCGeometry Visibility::Impl::newStaticInstance() const {
 void Visibility::Impl::buildPerFrame(const Placement& placement,
                                      const std::vector<uint32_t>& staticFaces,
                                      const std::vector<uint32_t>& movingFaces) {
+  const int frames = window.count();
   rayTimes.assign(frames, 0.0f);
   framesPerScene = movingFaces.empty() ? frames : 1;
   if (movingFaces.empty()) {
@@ -167,21 +173,23 @@ void Visibility::Impl::buildPerFrame(const Placement& placement,
   for (int k = 0; k < frames; ++k) {
     RTCScene scene = newScene(RTC_BUILD_QUALITY_MEDIUM);
     if (instance) rtcAttachGeometry(scene, instance);
-    attachAndRelease(scene, newFaceGeometry(device.get(), placement, movingFaces, {k}));
+    attachAndRelease(scene,
+                     newFaceGeometry(device.get(), placement, movingFaces, {window.begin + k}));
     rtcCommitScene(scene);
     scenes.push_back(scene);
   }
   if (instance) rtcReleaseGeometry(instance);
 }
 
-Visibility::Visibility(const Placement& placement)
-    : Visibility(placement, VisibilityLayout::MotionBlur) {}
-
 Visibility::Visibility(const Placement& placement, VisibilityLayout layout)
+    : Visibility(placement, FrameWindow{0, placement.frames()}, layout) {}
+
+Visibility::Visibility(const Placement& placement, FrameWindow window, VisibilityLayout layout)
     : placement_(&placement), impl_(std::make_unique<Impl>()) {
   Impl& impl = *impl_;
-  impl.frames = placement.frames();
-  if (impl.frames < 1) throw std::invalid_argument("visibility: an animation needs a frame");
+  if (window.begin < 0 || window.end > placement.frames() || window.count() < 1)
+    throw std::invalid_argument("visibility: a window needs a frame of the animation");
+  impl.window = window;
   std::vector<uint32_t> staticFaces, movingFaces;
   for (uint32_t f = 0; f < placement.scene().faces.size(); ++f)
     (placement.faceMoves(f) ? movingFaces : staticFaces).push_back(f);
@@ -192,11 +200,11 @@ Visibility::Visibility(const Placement& placement, VisibilityLayout layout)
   impl.device.throwIfError();
 }
 
-uint64_t Visibility::estimatedBytes(const Scene& scene) {
+uint64_t Visibility::estimatedBytes(const Scene& scene, int windowFrames) {
   uint64_t movingFaces = 0;
   for (const Object& object : scene.objects)
     if (!object.motion.isStatic()) movingFaces += object.faceCount;
-  const uint64_t frames = uint64_t(scene.animation.frames);
+  const uint64_t frames = uint64_t(windowFrames > 0 ? windowFrames : scene.animation.frames);
   const uint64_t scenes = movingFaces == 0 ? 1 : (frames - 1) / RTC_MAX_TIME_STEP_COUNT + 1;
   return scenes * kBytesPerFrameScene +
          (uint64_t(scene.faces.size()) + movingFaces * frames) * kBytesPerFaceStep;
@@ -204,12 +212,16 @@ uint64_t Visibility::estimatedBytes(const Scene& scene) {
 
 Visibility::~Visibility() = default;
 
+FrameWindow Visibility::window() const {
+  return impl_->window;
+}
+
 uint64_t Visibility::bytes() const {
   return impl_->device.bytes();
 }
 
 bool Visibility::occluded(const Segment& segment, int frame) const {
-  impl_->checkFrame(frame);
+  const int offset = impl_->offsetOf(frame);
   RayFields fields;
   if (!segmentToRay(segment, placement_->centre(), fields)) return false;
   RTCRay ray;
@@ -217,23 +229,23 @@ bool Visibility::occluded(const Segment& segment, int frame) const {
   ray.dir_x = fields.dir[0], ray.dir_y = fields.dir[1], ray.dir_z = fields.dir[2];
   ray.tnear = kEndOffset;
   ray.tfar = 1.0f - kEndOffset;
-  ray.time = impl_->rayTimes[frame];
+  ray.time = impl_->rayTimes[offset];
   ray.mask = 0xFFFFFFFF;
   ray.id = 0;
   ray.flags = 0;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  rtcOccluded1(impl_->sceneAt(frame), &context, &ray);
+  rtcOccluded1(impl_->sceneAt(offset), &context, &ray);
   return ray.tfar < 0.0f;  // a hit sets tfar to -inf
 }
 
 int Visibility::traceOccluded(std::span<const Segment> segments, int frame,
                               std::span<bool> occluded) const {
-  impl_->checkFrame(frame);
+  const int offset = impl_->offsetOf(frame);
   if (occluded.size() < segments.size())
     throw std::invalid_argument("visibility: fewer result flags than segments");
-  RTCScene scene = impl_->sceneAt(frame);
-  const float time = impl_->rayTimes[frame];
+  RTCScene scene = impl_->sceneAt(offset);
+  const float time = impl_->rayTimes[offset];
   const Vec3 centre = placement_->centre();
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 
+#include "solver/scene/frame_window.h"
 #include "solver/scene/placement.h"
 
 namespace strad {
@@ -27,13 +28,17 @@ enum class VisibilityLayout {
 
 class Visibility {
  public:
-  // Builds acceleration structures answering queries at every frame of `placement`: motion blur
-  // (faster on the ACTOR scene than a BVH per frame, and smaller).
-  explicit Visibility(const Placement& placement);
-  Visibility(const Placement& placement, VisibilityLayout layout);
-  // About the bytes the default layout takes for `scene`, before building it (it grows with
-  // frames times moving faces).
-  static uint64_t estimatedBytes(const Scene& scene);
+  // Builds acceleration structures answering queries at every frame of `placement`, or of a
+  // window of its frames (the frames keep their numbers): motion blur (faster on the ACTOR scene
+  // than a BVH per frame, and smaller). A solve in windows builds each window's in turn, so that
+  // their memory follows the window, not the animation.
+  explicit Visibility(const Placement& placement,
+                      VisibilityLayout layout = VisibilityLayout::MotionBlur);
+  Visibility(const Placement& placement, FrameWindow window,
+             VisibilityLayout layout = VisibilityLayout::MotionBlur);
+  // About the bytes the default layout takes for `scene` over `frames` frames (all of them by
+  // default), before building it (it grows with frames times moving faces).
+  static uint64_t estimatedBytes(const Scene& scene, int frames = 0);
   ~Visibility();
   Visibility(const Visibility&) = delete;
   Visibility& operator=(const Visibility&) = delete;
@@ -46,6 +51,7 @@ class Visibility {
   int traceOccluded(std::span<const Segment> segments, int frame, std::span<bool> occluded) const;
 
   const Placement& placement() const { return *placement_; }
+  FrameWindow window() const;
   // The bytes Embree holds for these structures (EmbreeDevice::bytes).
   uint64_t bytes() const;
 

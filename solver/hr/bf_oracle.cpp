@@ -65,7 +65,7 @@ struct BfOracle::Pair {
 
 BfOracle::BfOracle(const Visibility& visibility, const SolverSettings& settings, BfOptions options)
     : visibility_(&visibility),
-      occluders_(visibility.placement()),
+      occluders_(visibility.placement(), visibility.window()),
       clusterTransfer_(visibility, settings),
       options_(std::move(options)),
       rays_(std::clamp(settings.raysPerLink, 1, kSobolPoints)),

@@ -42,6 +42,7 @@ class BfOracle : public Oracle {
   std::string name() const override { return options_.name; }
   CompetingSplits competingSplits() const override { return options_.competing; }
   bool mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const override;
+  uint64_t bytes() const override { return occluders_.bytes(); }
   LinkEstimate estimate(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender,
                         OracleWork& work) const override;
 

@@ -12,6 +12,7 @@
 #include "solver/hr/element.h"
 #include "solver/hr/hierarchy_bytes.h"
 #include "solver/hr/radiosity_line.h"
+#include "solver/scene/frame_window.h"
 #include "solver/scene/placement.h"
 
 namespace strad {
@@ -33,11 +34,6 @@ struct ParamPolygon {
 struct ElementLocation {
   ElementKey key;
   ParamPolygon domain;
-};
-
-struct FrameWindow {
-  int begin = 0, end = 1;  // [begin, end)
-  int count() const { return end - begin; }
 };
 
 class Hierarchy {

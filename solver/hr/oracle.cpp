@@ -71,12 +71,24 @@ std::vector<std::string> knownOracleNames() {
   return names;
 }
 
-std::unique_ptr<Oracle> makeOracle(const std::string& name, const Visibility& visibility,
-                                   const SolverSettings& settings) {
+namespace {
+
+const OracleEntry& entryNamed(const std::string& name) {
   for (const OracleEntry& entry : oracleRegistry())
-    if (entry.name == name) return entry.make(visibility, settings);
+    if (entry.name == name) return entry;
   throw InputError("--oracle",
                    "unknown oracle '" + name + "' (known: " + commaList(knownOracleNames()) + ")");
+}
+
+}  // namespace
+
+void checkOracleName(const std::string& name) {
+  entryNamed(name);
+}
+
+std::unique_ptr<Oracle> makeOracle(const std::string& name, const Visibility& visibility,
+                                   const SolverSettings& settings) {
+  return entryNamed(name).make(visibility, settings);
 }
 
 }  // namespace strad

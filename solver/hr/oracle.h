@@ -76,6 +76,8 @@ class Oracle {
   virtual bool mayVaryInTime(const Hierarchy& hierarchy, uint32_t receiver, uint32_t sender) const {
     return true;
   }
+  // The bytes of the oracle's own structures over its frames (occluders, motion volumes).
+  virtual uint64_t bytes() const { return 0; }
 };
 
 // An oracle of the registry: its --oracle name, a line for --help, and how to make it.
@@ -87,6 +89,9 @@ const std::vector<OracleEntry>& oracleRegistry();
 
 // The names makeOracle knows, in the registry's order.
 std::vector<std::string> knownOracleNames();
+
+// Throws InputError("--oracle", ...) for a name makeOracle does not know.
+void checkOracleName(const std::string& name);
 
 // The oracle named by --oracle; throws InputError("--oracle", ...) for an unknown name.
 std::unique_ptr<Oracle> makeOracle(const std::string& name, const Visibility& visibility,
