@@ -266,27 +266,32 @@ double LinearSolve::converge(const std::function<void(uint64_t)>& scratch,
   // fixed point solves (I - M) B = E: GMRES on A x = x - M x, with b = E. M x is a step without
   // the emission: with it, single precision would lose M x next to a bright E.
   collectLeaves();
-  std::vector<double> x, b, step;
+  std::vector<double> x, b;
   getLeaves(x);
   // Emission is constant in time: no slope.
   b.assign(x.size(), 0.0);
   for (size_t i = 0; i < leaves_.size(); ++i)
     for (int c = 0; c < 3; ++c) b[3 * i + c] = state_.emission[hierarchy.faceOf(leaves_[i])][c];
+  // av = v - M v, M v made in av itself.
   const auto apply = [&](const std::vector<double>& v, std::vector<double>& av) {
     setLeaves(v);
     jacobiStep(false);
-    getLeaves(step);
-    av.resize(v.size());
-    for (size_t i = 0; i < v.size(); ++i) av[i] = v[i] - step[i];
+    getLeaves(av);
+    for (size_t i = 0; i < v.size(); ++i) av[i] = v[i] - av[i];
   };
-  scratch(uint64_t(kGmresRestart + 6) * x.size() * sizeof(double));
+  // x, b, the uniform mode's response and GMRES's basis of restart + 1 vectors; a weight per
+  // leaf.
+  scratch((uint64_t(kGmresRestart + 4) * x.size() + leaves_.size()) * sizeof(double));
   // At high reflectance the slowest mode is the uniform one (in a closed scene of one
   // reflectance, exactly: row sums are 1): each cycle first removes the residual's weighted
   // mean (area times frames) with a uniform correction, channel by channel: the means 1, the
   // slopes 0.
-  std::vector<double> ones(x.size(), 0.0), aOnes, weight(leaves_.size());
-  std::fill(ones.begin(), ones.begin() + 3 * leaves_.size(), 1.0);
-  apply(ones, aOnes);
+  std::vector<double> aOnes, weight(leaves_.size());
+  {
+    std::vector<double> ones(x.size(), 0.0);
+    std::fill(ones.begin(), ones.begin() + 3 * leaves_.size(), 1.0);
+    apply(ones, aOnes);
+  }
   for (size_t i = 0; i < leaves_.size(); ++i)
     weight[i] = hierarchy.areaOf(leaves_[i]) * hierarchy[leaves_[i]].frameCount();
   const auto uniformCorrection = [&](std::vector<double>& v, std::vector<double>& r) {

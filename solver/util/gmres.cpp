@@ -32,16 +32,18 @@ GmresResult gmres(const LinearMap& apply, const std::vector<double>& b, std::vec
   const size_t n = b.size();
   const int m = restart < 1 ? 1 : restart;
   GmresResult result;
+  // Each new direction is made in the slot it is kept in: A v_k goes to basis[k + 1], where it
+  // is orthogonalised and normalised, so no vector besides the basis is needed.
   std::vector<std::vector<double>> basis(size_t(m) + 1, std::vector<double>(n));
   const size_t columns = size_t(m);
-  std::vector<double> h((columns + 1) * columns), cs(columns), sn(columns), g(columns + 1), w(n);
+  std::vector<double> h((columns + 1) * columns), cs(columns), sn(columns), g(columns + 1);
   const auto H = [&](int i, int j) -> double& { return h[size_t(i) * size_t(m) + size_t(j)]; };
   while (true) {
     // r = b - A x starts a cycle.
-    apply(x, w);
-    ++result.applications;
     std::vector<double>& v0 = basis[0];
-    for (size_t i = 0; i < n; ++i) v0[i] = b[i] - w[i];
+    apply(x, v0);
+    ++result.applications;
+    for (size_t i = 0; i < n; ++i) v0[i] = b[i] - v0[i];
     if (correct) correct(x, v0);
     const double beta = std::sqrt(dot(v0, v0));
     result.residual = beta;
@@ -56,6 +58,7 @@ GmresResult gmres(const LinearMap& apply, const std::vector<double>& b, std::vec
     int k = 0;
     for (; k < m && result.applications < maxApplications; ++k) {
       // Arnoldi with modified Gram-Schmidt.
+      std::vector<double>& w = basis[size_t(k) + 1];
       apply(basis[size_t(k)], w);
       ++result.applications;
       for (int i = 0; i <= k; ++i) {
@@ -77,7 +80,7 @@ GmresResult gmres(const LinearMap& apply, const std::vector<double>& b, std::vec
       const double norm = std::sqrt(dot(w, w));
       const bool breakdown = !(norm > 0);
       if (!breakdown)
-        for (size_t i = 0; i < n; ++i) basis[size_t(k) + 1][i] = w[i] / norm;
+        for (double& v : w) v /= norm;
       if (result.residual <= target || breakdown) {
         ++k;
         break;
