@@ -116,6 +116,25 @@ Vec3 randomPointOn(const Polygon& poly, std::mt19937& rng) {
 
 const auto kLayouts = {VisibilityLayout::MotionBlur, VisibilityLayout::PerFrame};
 
+// Requires `count` random segments through the room to be blocked at `frame` as brute force
+// finds them, where it can tell; counts those compared and those blocked.
+struct Agreement {
+  int compared = 0, blocked = 0;
+};
+Agreement requireRandomSegmentsAgree(const Visibility& visibility, const Placement& placement,
+                                     std::mt19937& rng, int frame, int count) {
+  Agreement agreement;
+  for (int i = 0; i < count; ++i) {
+    const Segment s{randomPoint(rng, 1.95), randomPoint(rng, 1.95)};
+    const std::optional<bool> expected = bruteForceOccluded(placement, s, frame);
+    if (!expected) continue;
+    ++agreement.compared, agreement.blocked += *expected;
+    INFO("frame " << frame << " segment " << i);
+    REQUIRE(visibility.occluded(s, frame) == *expected);
+  }
+  return agreement;
+}
+
 }  // namespace
 
 TEST_CASE("Random segments agree with brute force at every tested frame", "[visibility]") {
@@ -126,15 +145,8 @@ TEST_CASE("Random segments agree with brute force at every tested frame", "[visi
   std::mt19937 rng(20240611);
   // First, last, and frames mid-way through the rotations.
   for (int frame : {0, 3, 5, 10}) {
-    int compared = 0, blocked = 0;
-    for (int i = 0; i < 3000; ++i) {
-      const Segment s{randomPoint(rng, 1.95), randomPoint(rng, 1.95)};
-      const std::optional<bool> expected = bruteForceOccluded(placement, s, frame);
-      if (!expected) continue;
-      ++compared, blocked += *expected;
-      INFO("frame " << frame << " segment " << i);
-      REQUIRE(visibility.occluded(s, frame) == *expected);
-    }
+    const auto [compared, blocked] =
+        requireRandomSegmentsAgree(visibility, placement, rng, frame, 3000);
     CHECK(compared > 2950);  // few segments are too close to call
     CHECK(blocked > 300);    // the test exercises both answers
     CHECK(blocked < compared - 300);
@@ -151,18 +163,13 @@ TEST_CASE("A window of frames answers as brute force does, and only at its own f
   CHECK(visibility.window().begin == 3);
   CHECK(visibility.window().end == 8);
   std::mt19937 rng(11);
-  int compared = 0, blocked = 0;
-  for (int frame = 3; frame < 8; ++frame)
-    for (int i = 0; i < 1000; ++i) {
-      const Segment s{randomPoint(rng, 1.95), randomPoint(rng, 1.95)};
-      const std::optional<bool> expected = bruteForceOccluded(placement, s, frame);
-      if (!expected) continue;
-      ++compared, blocked += *expected;
-      INFO("frame " << frame << " segment " << i);
-      REQUIRE(visibility.occluded(s, frame) == *expected);
-    }
-  CHECK(compared > 4900);
-  CHECK(blocked > 500);
+  Agreement total;
+  for (int frame = 3; frame < 8; ++frame) {
+    const Agreement at = requireRandomSegmentsAgree(visibility, placement, rng, frame, 1000);
+    total.compared += at.compared, total.blocked += at.blocked;
+  }
+  CHECK(total.compared > 4900);
+  CHECK(total.blocked > 500);
   const Segment s{Vec3(0.1, 0.2, 0.3), Vec3(-0.4, 0.5, 0.6)};
   CHECK_THROWS_AS(visibility.occluded(s, 2), std::out_of_range);
   CHECK_THROWS_AS(visibility.occluded(s, 8), std::out_of_range);
