@@ -103,6 +103,31 @@ TEST_CASE("a report written to a file reads back equal, leaving no temporary fil
   CHECK(solution.objects[1].perFrame[1].x == 1.0f);
 }
 
+TEST_CASE("the windows a memory cap chose read back, and must cover the frames in order",
+          "[report]") {
+  Solution solution = sampleSolution();
+  CHECK_FALSE(makeSolveReport(solution, sampleScene(), sampleContext()).contains("windows"));
+  solution.cappedWindows = {{0, 1}, {1, 2}};
+  const json report = makeSolveReport(solution, sampleScene(), sampleContext());
+  CHECK(report["windows"] == json::parse("[[0, 1], [1, 2]]"));
+  const std::string file = "r.json";
+  const Solution back = readSolution(JsonCursor(report, file));
+  REQUIRE(back.cappedWindows.size() == 2);
+  CHECK(back.cappedWindows[1].begin == 1);
+  CHECK(back.cappedWindows[1].end == 2);
+  for (const char* bad : {"[[0, 1]]", "[[0, 1], [2, 2]]", "[[1, 2]]", "[[0, 3]]", "[]", "[[0]]"}) {
+    json edited = report;
+    edited["windows"] = json::parse(bad);
+    INFO(bad);
+    try {
+      readSolution(JsonCursor(edited, file));
+      FAIL("read");
+    } catch (const InputError& e) {
+      CHECK(e.where().rfind("r.json:/windows", 0) == 0);
+    }
+  }
+}
+
 TEST_CASE("a failed write throws InputError and leaves an existing report untouched", "[report]") {
   const test::TempDir dir;
   const fs::path path = dir / "r.json";

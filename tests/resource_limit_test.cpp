@@ -4,8 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "solver/hr/solve_setup.h"
+#include "solver/scene/scene_loader.h"
 #include "tests/support.h"
 
 namespace fs = std::filesystem;
@@ -50,4 +53,48 @@ TEST_CASE("a solve that reaches --max-memory exits 3 naming what reached it, wit
       for (const auto& entry : fs::directory_iterator(dir.path()))
         CHECK(entry.path().filename().string().find("report") == std::string::npos);
     }
+}
+
+TEST_CASE("a space-time window that reaches --max-memory is solved again in halves",
+          "[cli][resources][windows]") {
+  // ACTOR at space-time's defaults peaks near 80 MB whole and under 30 MB a frame: under a cap
+  // of 40 MiB the whole animation, then its halves, reach it, and shorter windows fit. Which
+  // windows fit depends on the resident set, so the test reads them from the report.
+  TempDir dir;
+  const fs::path report = dir / "report.json";
+  const std::string scene = strad::test::sceneFile("actor.json");
+  const Run run = runStrad("solve '" + scene + "' --mode spacetime --max-memory 40M --threads 2" +
+                               " --report '" + report.string() + "'",
+                           dir);
+  INFO(run.err);
+  REQUIRE(run.exitCode == 0);
+  const nlohmann::json written = nlohmann::json::parse(strad::test::readFile(report));
+  REQUIRE(written.contains("windows"));
+  const nlohmann::json& windows = written["windows"];
+  CHECK(windows.size() >= 2);
+  CHECK(written["converged"] == true);
+  // The report is the solve of those windows, each on its own, without the cap: every object at
+  // every frame the same to the bit.
+  const strad::Scene loaded = strad::loadScene(scene);
+  const strad::SolveSetup setup(loaded, strad::SolverSettings{});
+  int next = 0, compared = 0;
+  for (const nlohmann::json& w : windows) {
+    const strad::FrameWindow window{w[0].get<int>(), w[1].get<int>()};
+    INFO("window [" << window.begin << ", " << window.end << ")");
+    REQUIRE(window.begin == next);
+    REQUIRE(window.end > window.begin);
+    next = window.end;
+    const auto structures = setup.structuresFor(window);
+    strad::HierarchicalSolver solver(setup.placement(), structures->oracle(),
+                                     setup.settings(strad::Mode::SpaceTime), window);
+    solver.solve();
+    for (int k = window.begin; k < window.end; ++k) {
+      const std::vector<strad::Rgb> expected = solver.objectRadiosity(k);
+      for (size_t o = 0; o < expected.size(); ++o, ++compared)
+        for (int c = 0; c < 3; ++c)
+          REQUIRE(written["objects"][o]["radiosity"][k][c].get<float>() == expected[o][c]);
+    }
+  }
+  CHECK(next == loaded.animation.frames);
+  CHECK(compared == int(loaded.objects.size()) * loaded.animation.frames);
 }

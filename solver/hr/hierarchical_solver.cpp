@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "solver/util/memory_cap.h"
 #include "solver/util/parallel.h"
 #include "solver/util/timer.h"
 
@@ -52,8 +53,14 @@ void HierarchicalSolver::reportProgress() const {
 }
 
 double HierarchicalSolver::converge() {
-  return linearSolve_.converge([&](uint64_t scratch) { noteBytes(scratch); },
-                               [&](double change) { noteChange(change); });
+  // GMRES's vectors are checked against the memory cap with the hierarchy, before its basis is
+  // allocated: at space-time's defaults they can outweigh the links.
+  const auto scratch = [&](uint64_t bytes) {
+    noteBytes(bytes);
+    enforceMemoryCap(state_.settings.maxMemoryBytes, bytesByKind().total() + bytes,
+                     "the hierarchy's elements and links with the linear solve's vectors");
+  };
+  return linearSolve_.converge(scratch, [&](double change) { noteChange(change); });
 }
 
 void HierarchicalSolver::solve(const Progress& progress) {

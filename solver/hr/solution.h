@@ -10,6 +10,7 @@
 
 #include "solver/hr/hierarchy_bytes.h"
 #include "solver/hr/settings.h"
+#include "solver/scene/frame_window.h"
 #include "solver/util/geometry.h"
 
 namespace strad {
@@ -117,8 +118,8 @@ struct Solution {
   // The peak bytes of the per-frame estimates kept between refinement rounds
   // (hr/frame_sample_memo.h): time saved for memory, beside the hierarchy's. 0 frame by frame.
   uint64_t sampleMemoBytes = 0;
-  // What Embree holds for the visibility structures over every frame, which both modes share
-  // (Visibility::bytes); 0 in a report from before it was recorded.
+  // The visibility structures' bytes (WindowStructures::bytes): over every frame, which both
+  // modes share, or the largest window's; 0 in a report from before it was recorded.
   uint64_t visibilityBytes = 0;
   uint64_t peakRssBytes = 0;
   std::string peakRssSource;  // where peakRssBytes was read (PeakRss::source)
@@ -130,6 +131,10 @@ struct Solution {
   // show a smaller change (HierarchicalSolver::precisionLimited); not converged then.
   bool precisionLimited = false;
   std::vector<ObjectRadiosity> objects;
+  // The windows a space-time solve was solved in, where --max-memory made them other than its
+  // settings' (frameWindows of window_frames): a window the cap stopped is solved again as two
+  // halves. Empty otherwise, and frame by frame.
+  std::vector<FrameWindow> cappedWindows;
   // Every run's total_s when the solve was repeated (`solve --repeat`), timing being the median
   // run's; empty for a single run.
   std::vector<double> repeatTotals_s;

@@ -100,8 +100,34 @@ nlohmann::json solutionToJson(const Solution& solution, const Scene& scene) {
                       {"last_change", solution.lastChange},
                       {"objects", solution.objects}};
   if (solution.settings.given) j["default_settings"] = defaultSettingKeys(solution.settings);
+  if (!solution.cappedWindows.empty()) {
+    nlohmann::json windows = nlohmann::json::array();
+    for (const FrameWindow& w : solution.cappedWindows) windows.push_back({w.begin, w.end});
+    j["windows"] = std::move(windows);
+  }
   return j;
 }
+
+namespace {
+
+// [[begin, end], ...]: consecutive windows of at least a frame from 0 to `frames`.
+std::vector<FrameWindow> readCappedWindows(const JsonCursor& c, int frames) {
+  std::vector<FrameWindow> windows;
+  for (const JsonCursor& w : c.elements()) {
+    const std::vector<JsonCursor> ends = w.elements(2, "frames (begin, end)");
+    const FrameWindow window{ends[0].integer(), ends[1].integer()};
+    const int expected = windows.empty() ? 0 : windows.back().end;
+    if (window.begin != expected || window.end <= window.begin || window.end > frames)
+      w.fail("must begin at frame " + std::to_string(expected) + " and end after it, by frame " +
+             std::to_string(frames));
+    windows.push_back(window);
+  }
+  if (windows.empty() || windows.back().end != frames)
+    c.fail("the windows must cover the " + std::to_string(frames) + " frames");
+  return windows;
+}
+
+}  // namespace
 
 Solution readSolution(const JsonCursor& c) {
   Solution solution;
@@ -121,6 +147,8 @@ Solution readSolution(const JsonCursor& c) {
     solution.precisionLimited = limited->boolean();
   solution.lastChange = c["last_change"].number();
   solution.objects = readObjects(c["objects"], solution.frames);
+  if (const auto windows = c.find("windows"))
+    solution.cappedWindows = readCappedWindows(*windows, solution.frames);
   return solution;
 }
 
