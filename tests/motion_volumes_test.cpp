@@ -65,6 +65,10 @@ TEST_CASE("motion volumes: the frames a mover crosses a shaft, as brute force fi
   // Over every frame, and over a window of them, whose frames keep their numbers.
   const FrameWindow window = GENERATE(FrameWindow{0, 20}, FrameWindow{5, 17});
   const MotionVolumes volumes(placement, window);
+  // Its bytes: two movers, a box per frame at each width 1, 2, 4, ... that fits the window
+  // (20 frames: 20 + 19 + 17 + 13 + 5; 12 frames: 12 + 11 + 9 + 5).
+  const uint64_t boxes = window.count() == 20 ? 74 : 37;
+  CHECK(volumes.bytes() == 2 * boxes * sizeof(BoundingBox));
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> where(-4.5, 4.5), size(0.05, 2.0);
   std::uniform_int_distribution<int> frame(window.begin, window.end - 1);
