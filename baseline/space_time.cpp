@@ -30,11 +30,12 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
     pending.pop_back();
     const bool shared = whole && window.count() == setup.frames();
     std::unique_ptr<WindowStructures> own;
+    const WindowStructures* structures = nullptr;
     std::unique_ptr<HierarchicalSolver> solver;
     try {
       if (!shared) own = setup.structuresFor(window);
-      const WindowStructures& structures = shared ? setup.wholeAnimation() : *own;
-      solver = std::make_unique<HierarchicalSolver>(setup.placement(), structures.oracle(),
+      structures = shared ? &setup.wholeAnimation() : own.get();
+      solver = std::make_unique<HierarchicalSolver>(setup.placement(), structures->oracle(),
                                                     settings, window);
       solver->solve(progressOfWindow(progress, window, setup.frames()));
     } catch (const ResourceError&) {
@@ -50,8 +51,7 @@ Solution solveSpaceTime(const SolveSetup& setup, const Progress& progress,
       continue;
     }
     addWindow(solution, *solver, window);
-    const WindowStructures& structures = shared ? setup.wholeAnimation() : *own;
-    solution.visibilityBytes = std::max(solution.visibilityBytes, structures.bytes());
+    solution.visibilityBytes = std::max(solution.visibilityBytes, structures->bytes());
     if (own) solution.timing.direct_s += own->buildSeconds();
     if (observer) observer(*solver, window);
     solved.push_back(window);

@@ -55,7 +55,9 @@ nlohmann::json measureLinkLifetimes(const Scene& scene, const SolverSettings& se
   report["mode"] = "lifetimes";
   // total_s includes the analysis, which runs inside the frame loop.
   report["timing"]["analysis_s"] = std::chrono::duration<double>(analysisTime).count();
-  report.update(lifetimesToJson(lifetimes.front()));
+  // Moved in, not copied as update() would: the table can be large.
+  nlohmann::json table = lifetimesToJson(lifetimes.front());
+  for (auto& [key, value] : table.items()) report[key] = std::move(value);
   report["sensitivity"] = sensitivityToJson(lifetimes);
   return report;
 }

@@ -21,10 +21,12 @@ double HierarchicalSolver::largestRadiosity() const {
   return largest;
 }
 
-void HierarchicalSolver::noteBytes(uint64_t scratch) {
+uint64_t HierarchicalSolver::noteBytes(uint64_t scratch) {
   HierarchyBytes now = bytesByKind();
   now.solveScratch = scratch;
-  if (now.total() > peakBytes_.total()) peakBytes_ = now;
+  const uint64_t total = now.total();
+  if (total > peakBytes_.total()) peakBytes_ = now;
+  return total;
 }
 
 HierarchyBytes HierarchicalSolver::bytesByKind() const {
@@ -56,8 +58,7 @@ double HierarchicalSolver::converge() {
   // GMRES's vectors are checked against the memory cap with the hierarchy, before its basis is
   // allocated: at space-time's defaults they can outweigh the links.
   const auto scratch = [&](uint64_t bytes) {
-    noteBytes(bytes);
-    enforceMemoryCap(state_.settings.maxMemoryBytes, bytesByKind().total() + bytes,
+    enforceMemoryCap(state_.settings.maxMemoryBytes, noteBytes(bytes),
                      "the hierarchy's elements and links with the linear solve's vectors");
   };
   return linearSolve_.converge(scratch, [&](double change) { noteChange(change); });

@@ -72,7 +72,9 @@ class HierarchicalSolver {
   // Records a step's change (relative to the largest radiosity) and reports progress.
   void noteChange(double change);
   void reportProgress() const;
-  void noteBytes(uint64_t scratch = 0);
+  // Notes the bytes held now, with `scratch` bytes of the linear solve, for the peak; returns
+  // them.
+  uint64_t noteBytes(uint64_t scratch = 0);
 
   SolveState state_;
   PhaseTimes timing_;
